@@ -69,9 +69,9 @@ int main(int argc, char** argv) {
   val_cmd->add_flag("--quick", validate.quick, "coarse versions (a few minutes)");
   val_cmd
       ->add_option("--paddle", validate.paddle,
-                   "piston theory for the wave cases: goring (the paper's, default), kdv or "
-                   "third")
-      ->check(CLI::IsMember({"goring", "kdv", "third"}));
+                   "piston theory for the wave cases: goring (the paper's, default), kdv, "
+                   "third or exact")
+      ->check(CLI::IsMember({"goring", "kdv", "third", "exact"}));
   val_cmd->add_flag("--fine", validate.fine,
                     "add the finest resolution (flat flume dx = 0.005: about an hour)");
   val_cmd->add_option("--out", validate.out, "report folder (default out/validate)");

@@ -206,7 +206,8 @@ SolitaryDef SceneBuilder::read_wave(const std::string& path, int index) {
   s.theory = a.choice("theory", SolitaryDef::Theory::goring,
                       {{"goring", SolitaryDef::Theory::goring},
                        {"kdv", SolitaryDef::Theory::kdv},
-                       {"third", SolitaryDef::Theory::third}});
+                       {"third", SolitaryDef::Theory::third},
+                       {"exact", SolitaryDef::Theory::exact}});
   s.loc = w.loc;
   w.used = true;
   return s;

@@ -215,9 +215,10 @@ Model compile(const SceneDesc& desc) {
     try {
       const wave::SolitaryWave sw(p.wave.height, p.wave.depth);
       using Th = SolitaryDef::Theory;
-      b.trajectory.emplace(p.wave.theory == Th::goring ? wave::PistonTheory::goring
-                           : p.wave.theory == Th::kdv  ? wave::PistonTheory::kdv
-                                                       : wave::PistonTheory::third,
+      b.trajectory.emplace(p.wave.theory == Th::goring  ? wave::PistonTheory::goring
+                           : p.wave.theory == Th::kdv   ? wave::PistonTheory::kdv
+                           : p.wave.theory == Th::third ? wave::PistonTheory::third
+                                                        : wave::PistonTheory::exact,
                            sw);
     } catch (const InputError& e) {
       throw InputError(p.wave.loc.empty() ? p.loc : p.wave.loc,

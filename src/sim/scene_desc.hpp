@@ -60,8 +60,9 @@ struct SolitaryDef {
   double height = 0;  // [m] wave height H above still water
   double depth = 0;   // [m] still water depth d at the paddle
   // Paddle trajectory: "goring" = Goring (1978) implicit trajectory solved by Newton;
-  // "kdv" = the paper's explicit KdV approximation (Ren et al. Eqs. 5-7).
-  enum class Theory { goring, kdv, third } theory = Theory::goring;
+  // "kdv" = the paper's explicit KdV approximation (Ren et al. Eqs. 5-7); "third" and "exact" =
+  // Goring's flux method with the third-order or the fully nonlinear wave (wave/piston.hpp).
+  enum class Theory { goring, kdv, third, exact } theory = Theory::goring;
   SourceLoc loc;
 };
 

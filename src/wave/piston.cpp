@@ -25,7 +25,8 @@ void check_start_fraction(double start_fraction) {
 }  // namespace
 
 std::optional<PistonTheory> piston_theory(std::string_view name) {
-  for (PistonTheory t : {PistonTheory::goring, PistonTheory::kdv, PistonTheory::third})
+  for (PistonTheory t :
+       {PistonTheory::goring, PistonTheory::kdv, PistonTheory::third, PistonTheory::exact})
     if (to_string(t) == name) return t;
   return std::nullopt;
 }
@@ -37,9 +38,11 @@ std::string_view to_string(PistonTheory theory) {
     case PistonTheory::kdv:
       return "kdv";
     case PistonTheory::third:
+      return "third";
+    case PistonTheory::exact:
       break;
   }
-  return "third";
+  return "exact";
 }
 
 // --- Goring (1978) -------------------------------------------------------------------------------
@@ -129,23 +132,30 @@ double KdvPiston::velocity(double t) const {
   return 0.5 * amp2_ * k_ * c_ * sech2(k_ * c_ * (t - 0.5 * duration_));
 }
 
-// --- Goring's flux method, third-order wave ----------------------------------------------------
+// --- Goring's flux method, higher-order wave -----------------------------------------------------
 
-ThirdOrderPiston::ThirdOrderPiston(const SolitaryWave& wave, double start_fraction) : wave_(wave) {
+FluxPiston::FluxPiston(const SolitaryWave& wave, PistonTheory theory, double start_fraction)
+    : wave_(wave) {
   check_start_fraction(start_fraction);
-  c_ = wave.celerity(Order::third);
-  // lambda: where the third-order profile has fallen to f H (it falls monotonically from the
-  // crest), by bisection on [0, 60 / decay]
+  if (theory != PistonTheory::third && theory != PistonTheory::exact)
+    throw InputError("flux piston: expected theory third or exact, got " +
+                     std::string(to_string(theory)));
+  if (theory == PistonTheory::exact)
+    exact_ = std::make_shared<const ExactSolitaryWave>(wave.height(), wave.depth());
+  c_ = exact_ ? exact_->celerity() : wave.celerity(Order::third);
+  const double volume = exact_ ? exact_->volume() : wave.volume(Order::third);
+  // lambda: where the profile has fallen to f H (it falls monotonically from the crest), by
+  // bisection on [0, 60 / decay]
   const double H = wave.height();
   double lo = 0, hi = 60.0 / wave.decay(Order::third);
   for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it) {
     const double mid = 0.5 * (lo + hi);
-    (wave.eta(mid, Order::third) > start_fraction * H ? lo : hi) = mid;
+    (eta(mid) > start_fraction * H ? lo : hi) = mid;
   }
   lambda_ = 0.5 * (lo + hi);
   // the motion ends, symmetrically, when the paddle sees phase +lambda: c T - X(T) = 2 lambda.
   // X(T) is about the volume over d; the table step follows from that estimate
-  const double t_est = (2 * lambda_ + wave.volume(Order::third) / wave.depth()) / c_;
+  const double t_est = (2 * lambda_ + volume / wave.depth()) / c_;
   step_ = t_est / kTableSteps;
   const double h = step_;
   x_.reserve(std::size_t(kTableSteps) + 64);
@@ -154,7 +164,7 @@ ThirdOrderPiston::ThirdOrderPiston(const SolitaryWave& wave, double start_fracti
   auto past_end = [&](double tt, double xx) { return c_ * tt - xx - lambda_ >= lambda_; };
   while (!past_end(t, x)) {
     if (x_.size() > std::size_t(4 * kTableSteps))
-      throw Error("third-order piston: the flux ODE did not finish its motion");
+      throw Error("flux piston: the flux ODE did not finish its motion");
     // classical RK4 on dX/dt = c eta/(d + eta)
     const double k1 = flux_velocity(t, x);
     const double k2 = flux_velocity(t + 0.5 * h, x + 0.5 * h * k1);
@@ -173,12 +183,12 @@ ThirdOrderPiston::ThirdOrderPiston(const SolitaryWave& wave, double start_fracti
   stroke_ = position(duration_ * (1 - 1e-15));
 }
 
-double ThirdOrderPiston::flux_velocity(double t, double x) const {
-  const double eta = wave_.eta(c_ * t - x - lambda_, Order::third);
-  return c_ * eta / (wave_.depth() + eta);
+double FluxPiston::flux_velocity(double t, double x) const {
+  const double e = eta(c_ * t - x - lambda_);
+  return c_ * e / (wave_.depth() + e);
 }
 
-double ThirdOrderPiston::position(double t) const {
+double FluxPiston::position(double t) const {
   if (!(t > 0)) return 0.0;
   if (t >= duration_) return stroke_;
   // cubic Hermite on the table, slopes from the ODE
@@ -193,7 +203,7 @@ double ThirdOrderPiston::position(double t) const {
          (s3 - s2) * m1;
 }
 
-double ThirdOrderPiston::velocity(double t) const {
+double FluxPiston::velocity(double t) const {
   if (!(t > 0) || t >= duration_) return 0.0;
   return flux_velocity(t, position(t));
 }
@@ -201,17 +211,18 @@ double ThirdOrderPiston::velocity(double t) const {
 // --- any -----------------------------------------------------------------------------------------
 
 namespace {
-std::variant<GoringPiston, KdvPiston, ThirdOrderPiston> make_piston(PistonTheory theory,
-                                                                    const SolitaryWave& wave) {
+std::variant<GoringPiston, KdvPiston, FluxPiston> make_piston(PistonTheory theory,
+                                                              const SolitaryWave& wave) {
   switch (theory) {
     case PistonTheory::goring:
       return GoringPiston(wave);
     case PistonTheory::kdv:
       return KdvPiston(wave);
     case PistonTheory::third:
+    case PistonTheory::exact:
       break;
   }
-  return ThirdOrderPiston(wave);
+  return FluxPiston(wave, theory);
 }
 }  // namespace
 

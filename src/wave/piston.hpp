@@ -38,19 +38,24 @@
 // at eps = 0.2 and 0.86 H at eps = 0.5 (SolitaryWave::volume).
 // Measured in flume (paper scheme, dx = 0.01 m, eps = 0.2): crests 0.0426, 0.0403, 0.0385 m at
 // x = 2.5, 4, 5.5 m after Goring's paddle, 0.0416, 0.0415, 0.0418 m after this one.
-// ThirdOrderPiston asks for the third-order wave instead (Grimshaw 1971: its profile and
-// celerity), the higher-order generation of Malek-Mohammadi & Testik (2010) and Wu et al. (2016):
-// no closed form, so the flux ODE is integrated by classical RK4 on a table fine enough
-// (kTableSteps steps over the motion) that its error is far below round-off of the positions a
-// paddle body needs, and read back by cubic Hermite interpolation with the ODE's own slopes.
+// FluxPiston asks for a higher-order wave instead, the higher-order generation of
+// Malek-Mohammadi & Testik (2010) and Wu et al. (2016): theory "third" the third-order wave
+// (Grimshaw 1971: its profile and celerity), theory "exact" the fully nonlinear one
+// (exact_solitary.hpp), for which the flux condition is exact: the wave of permanent form that
+// the paddle's motion describes is the Euler solitary wave itself. No closed form, so the flux
+// ODE is integrated by classical RK4 on a table fine enough (kTableSteps steps over the motion)
+// that its error is far below round-off of the positions a paddle body needs, and read back by
+// cubic Hermite interpolation with the ODE's own slopes.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string_view>
 #include <utility>
 #include <variant>
 #include <vector>
 
+#include "wave/exact_solitary.hpp"
 #include "wave/solitary.hpp"
 
 namespace flume::wave {
@@ -123,41 +128,48 @@ class KdvPiston {
   double duration_;  // [s]
 };
 
-// Goring's flux method with the third-order target wave (see the top of this file).
-class ThirdOrderPiston {
+// Which trajectory a piston follows.
+enum class PistonTheory { goring, kdv, third, exact };
+
+// Goring's flux method with a higher-order target wave (see the top of this file).
+class FluxPiston {
  public:
   static constexpr int kTableSteps = 8192;  // RK4 steps over the motion
 
+  // theory: third or exact (InputError otherwise, and for exact above kMaxExactHeightToDepth);
   // start_fraction: eta/H at the paddle when it starts and stops, in (0, 0.5]; throws InputError.
-  explicit ThirdOrderPiston(const SolitaryWave& wave,
-                            double start_fraction = kDefaultStartFraction);
+  FluxPiston(const SolitaryWave& wave, PistonTheory theory,
+             double start_fraction = kDefaultStartFraction);
 
   double position(double t) const;  // X [m]; 0 for t <= 0, stroke() after duration()
   double velocity(double t) const;  // dX/dt = c eta/(d + eta) [m/s]; 0 outside (0, duration)
   double stroke() const { return stroke_; }      // final displacement [m]
   double duration() const { return duration_; }  // time to finish the motion [s]
 
+  PistonTheory theory() const { return exact_ ? PistonTheory::exact : PistonTheory::third; }
   const SolitaryWave& wave() const { return wave_; }
-  double celerity() const { return c_; }     // third-order celerity (Grimshaw 1971) [m/s]
+  // The exact wave, for theory exact; null otherwise.
+  const ExactSolitaryWave* exact() const { return exact_.get(); }
+  double celerity() const { return c_; }     // the target wave's celerity [m/s]
   double lambda() const { return lambda_; }  // crest distance behind the paddle at t = 0 [m]
   double crest_x(double t) const { return c_ * t - lambda_; }
+  // The target wave's elevation [m] at distance xi [m] from its crest.
+  double eta(double xi) const { return exact_ ? exact_->eta(xi) : wave_.eta(xi, Order::third); }
   // The flux condition's right-hand side c eta/(d + eta) at time t [s] with the paddle at x [m].
   double flux_velocity(double t, double x) const;
 
  private:
   SolitaryWave wave_;
-  double c_;               // [m/s]
-  double lambda_;          // [m]
-  double step_;            // table step [s]
-  double stroke_;          // [m]
-  double duration_;        // [s]
-  std::vector<double> x_;  // X at t = i step_ [m]
+  std::shared_ptr<const ExactSolitaryWave> exact_;  // shared: trajectories are copied
+  double c_;                                        // [m/s]
+  double lambda_;                                   // [m]
+  double step_;                                     // table step [s]
+  double stroke_;                                   // [m]
+  double duration_;                                 // [s]
+  std::vector<double> x_;                           // X at t = i step_ [m]
 };
 
-// Which trajectory a piston follows.
-enum class PistonTheory { goring, kdv, third };
-
-// "goring", "kdv", "third".
+// "goring", "kdv", "third", "exact".
 std::string_view to_string(PistonTheory theory);
 // The theory of that name, or none.
 std::optional<PistonTheory> piston_theory(std::string_view name);
@@ -167,13 +179,14 @@ class PistonTrajectory {
  public:
   PistonTrajectory(GoringPiston p) : p_(std::move(p)) {}
   PistonTrajectory(KdvPiston p) : p_(std::move(p)) {}
-  PistonTrajectory(ThirdOrderPiston p) : p_(std::move(p)) {}
+  PistonTrajectory(FluxPiston p) : p_(std::move(p)) {}
   // The trajectory of `theory` for `wave` (Goring with kDefaultStartFraction).
   PistonTrajectory(PistonTheory theory, const SolitaryWave& wave);
 
   PistonTheory theory() const {
     if (std::holds_alternative<GoringPiston>(p_)) return PistonTheory::goring;
-    return std::holds_alternative<KdvPiston>(p_) ? PistonTheory::kdv : PistonTheory::third;
+    if (std::holds_alternative<KdvPiston>(p_)) return PistonTheory::kdv;
+    return std::get<FluxPiston>(p_).theory();
   }
   double position(double t) const {
     return std::visit([t](const auto& p) { return p.position(t); }, p_);
@@ -195,7 +208,7 @@ class PistonTrajectory {
   }
 
  private:
-  std::variant<GoringPiston, KdvPiston, ThirdOrderPiston> p_;
+  std::variant<GoringPiston, KdvPiston, FluxPiston> p_;
 };
 
 }  // namespace flume::wave

@@ -5,17 +5,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/error.hpp"
 #include "wave/piston.hpp"
 
+using flume::wave::FluxPiston;
 using flume::wave::GoringPiston;
 using flume::wave::KdvPiston;
 using flume::wave::Order;
 using flume::wave::PistonTheory;
 using flume::wave::PistonTrajectory;
 using flume::wave::SolitaryWave;
-using flume::wave::ThirdOrderPiston;
 
 namespace {
 
@@ -72,30 +73,39 @@ TEST_CASE("Goring: d X(t) is the target wave's volume between the paddle and the
   }
 }
 
-TEST_CASE("third order: d X(t) is the third-order wave's volume ahead of the paddle") {
+TEST_CASE("flux pistons: d X(t) is the target wave's volume ahead of the paddle") {
   // the flux condition (d + eta) dX/dt = c eta makes d dX/dt the rate at which target water
   // passes the paddle relative to it, for any profile: the mass identity of Goring's equation
-  // holds for the integrated third-order ODE, to the accuracy of its RK4 table
-  for (double eps : {0.1, 0.5, 0.7}) {
-    const SolitaryWave wave(eps * 0.2, 0.2);
-    const ThirdOrderPiston p(wave);
-    for (double frac : {0.1, 0.3, 0.5, 0.8, 0.999}) {
-      const double t = frac * p.duration();
-      const double x = p.position(t);
-      const double xi_paddle = x - p.crest_x(t);
-      const double ahead = simpson([&](double xi) { return wave.eta(xi, Order::third); },
-                                   xi_paddle, p.lambda(), 4000);
-      CAPTURE(eps);
-      CAPTURE(frac);
-      CHECK(wave.depth() * x == doctest::Approx(ahead).epsilon(1e-9));
+  // holds for the integrated ODE, to the accuracy of its RK4 table
+  for (PistonTheory th : {PistonTheory::third, PistonTheory::exact}) {
+    for (double eps : {0.1, 0.5, 0.7}) {
+      const SolitaryWave wave(eps * 0.2, 0.2);
+      const FluxPiston p(wave, th);
+      for (double frac : {0.1, 0.3, 0.5, 0.8, 0.999}) {
+        const double t = frac * p.duration();
+        const double x = p.position(t);
+        const double xi_paddle = x - p.crest_x(t);
+        const double ahead =
+            simpson([&](double xi) { return p.eta(xi); }, xi_paddle, p.lambda(), 4000);
+        CAPTURE(flume::wave::to_string(th));
+        CAPTURE(eps);
+        CAPTURE(frac);
+        CHECK(wave.depth() * x == doctest::Approx(ahead).epsilon(1e-9));
+      }
+      // it starts and stops where the target profile is f H at the paddle
+      CHECK(p.eta(p.lambda()) ==
+            doctest::Approx(flume::wave::kDefaultStartFraction * wave.height()).epsilon(1e-9));
+      CHECK(p.crest_x(p.duration()) - p.stroke() == doctest::Approx(p.lambda()).epsilon(1e-6));
+      CHECK(p.theory() == th);
     }
-    // it starts and stops where the third-order profile is f H at the paddle
-    CHECK(wave.eta(p.lambda(), Order::third) ==
-          doctest::Approx(flume::wave::kDefaultStartFraction * wave.height()).epsilon(1e-9));
-    CHECK(p.crest_x(p.duration()) - p.stroke() == doctest::Approx(p.lambda()).epsilon(1e-6));
-    // the celerity it moves with is the third-order one, above Goring's for eps > 0
-    CHECK(p.celerity() == wave.celerity(Order::third));
   }
+  // each moves with its own wave's celerity, above Goring's for eps > 0
+  const SolitaryWave w(0.1, 0.2);
+  CHECK(FluxPiston(w, PistonTheory::third).celerity() == w.celerity(Order::third));
+  CHECK(FluxPiston(w, PistonTheory::exact).celerity() ==
+        flume::wave::ExactSolitaryWave(0.1, 0.2).celerity());
+  // and only the flux theories are flux pistons
+  CHECK_THROWS_AS(FluxPiston(w, PistonTheory::goring), flume::InputError);
 }
 
 TEST_CASE("a Goring (KdV) pulse holds the volume of a lower third-order solitary wave") {
@@ -112,10 +122,12 @@ TEST_CASE("a Goring (KdV) pulse holds the volume of a lower third-order solitary
   };
   CHECK(settled(0.2) == doctest::Approx(0.89).epsilon(0.01));
   CHECK(settled(0.5) == doctest::Approx(0.86).epsilon(0.01));
-  // and the third-order paddle's stroke carries the third-order volume
+  // and the flux paddles' strokes carry their waves' volumes
   const SolitaryWave w(0.1, d);
-  CHECK(ThirdOrderPiston(w).stroke() * d ==
+  CHECK(FluxPiston(w, PistonTheory::third).stroke() * d ==
         doctest::Approx(w.volume(Order::third)).epsilon(0.01));
+  CHECK(FluxPiston(w, PistonTheory::exact).stroke() * d ==
+        doctest::Approx(flume::wave::ExactSolitaryWave(0.1, d).volume()).epsilon(0.01));
 }
 
 TEST_CASE("Goring: the paddle moves at the wave's depth-mean velocity c eta/(d + eta)") {
@@ -137,12 +149,13 @@ TEST_CASE("Goring: the paddle moves at the wave's depth-mean velocity c eta/(d +
         doctest::Approx(flume::wave::kDefaultStartFraction * wave.height()).epsilon(1e-6));
 }
 
-TEST_CASE("both trajectories: velocity is the derivative of position") {
+TEST_CASE("every trajectory: velocity is the derivative of position") {
   for (double eps : {0.1, 0.5, 0.78}) {
     const SolitaryWave wave(eps * 0.3, 0.3);
-    const PistonTrajectory ps[] = {PistonTrajectory(PistonTheory::goring, wave),
-                                   PistonTrajectory(PistonTheory::kdv, wave),
-                                   PistonTrajectory(PistonTheory::third, wave)};
+    std::vector<PistonTrajectory> ps = {PistonTrajectory(PistonTheory::goring, wave),
+                                        PistonTrajectory(PistonTheory::kdv, wave),
+                                        PistonTrajectory(PistonTheory::third, wave)};
+    if (eps <= flume::wave::kMaxExactHeightToDepth) ps.emplace_back(PistonTheory::exact, wave);
     for (const auto& p : ps) {
       const double h = 1e-6 * p.duration();
       double vmax = 0, worst = 0;
@@ -159,10 +172,12 @@ TEST_CASE("both trajectories: velocity is the derivative of position") {
   }
 }
 
-TEST_CASE("both trajectories: at rest at 0 before t = 0, forward only, at rest at the stroke") {
+TEST_CASE("every trajectory: at rest at 0 before t = 0, forward only, at rest at the stroke") {
   for (double eps : {0.05, 0.3, 0.78}) {
     const SolitaryWave wave(eps * 0.5, 0.5);
-    for (PistonTheory th : {PistonTheory::goring, PistonTheory::kdv, PistonTheory::third}) {
+    for (PistonTheory th :
+         {PistonTheory::goring, PistonTheory::kdv, PistonTheory::third, PistonTheory::exact}) {
+      if (th == PistonTheory::exact && eps > flume::wave::kMaxExactHeightToDepth) continue;
       const PistonTrajectory p(th, wave);
       CAPTURE(eps);
       CAPTURE(flume::wave::to_string(th));
