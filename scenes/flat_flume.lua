@@ -8,7 +8,7 @@ local dx     = param("dx", 0.01)        -- cell size [m]
 local length = param("length", 15.0)    -- flume length [m]
 local until_t = param("until_t", 8.0)   -- [s]
 local scheme = param("scheme", "paper")
-local theory = param("theory", "goring") -- paddle: goring (the paper's), kdv or third
+local theory = param("theory", "goring") -- paddle: goring (the paper's), kdv, third or exact
 local precision = param("precision", "f64")
 local frames = param("frames", false)
 

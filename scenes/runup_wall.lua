@@ -6,7 +6,7 @@ local d      = param("d", 0.2)          -- still water depth [m]
 local eps    = param("eps", 0.3)        -- H/d [-]
 local dx     = param("dx", 0.01)        -- cell size [m] (the paper's resolution)
 local scheme = param("scheme", "paper") -- paper or apic
-local theory = param("theory", "goring") -- paddle: goring (the paper's), kdv or third
+local theory = param("theory", "goring") -- paddle: goring (the paper's), kdv, third or exact
 local precision = param("precision", "f64")
 -- the crest reaches the wall at (L + lambda) / c: Goring's paddle starts it lambda = 3.8 / k
 -- behind (eta = 0.002 H), k = sqrt(3 H / (4 d^3)), c = sqrt(g (d + H)); run 1.2 s past that,

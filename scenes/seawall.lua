@@ -4,7 +4,7 @@
 local d   = param("d", 0.2)        -- still water depth [m]
 local eps = param("eps", 0.3)      -- wave height over depth H/d [-]
 local dx  = param("dx", 0.01)      -- cell size [m]
-local theory = param("theory", "goring") -- paddle: goring, kdv or third
+local theory = param("theory", "goring") -- paddle: goring, kdv, third or exact
 
 flume  { length = 2.5, height = 0.6, dx = dx, ppc = 4 }
 water  { depth = d }

@@ -17,8 +17,8 @@
 // F/(rho g d^2), u/sqrt(g d)).
 #include <omp.h>
 
-#include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -316,21 +316,30 @@ double su_mirie(double e) {
   return 2 * e + 0.5 * e * e + 0.75 * e * e * e;
 }  // Su & Mirie (1980)
 
-// A quadratic least-squares fit through the Chan & Street experiments: their points scatter
-// by +-0.05 in R/d, so a smooth fit is the fair thing to compare with.
-std::function<double(double)> fit_quadratic(const std::vector<double>& x,
-                                            const std::vector<double>& y) {
-  double S[5] = {0}, T[3] = {0};
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    double p = 1;
-    for (int k = 0; k < 5; ++k) S[k] += p, p *= x[i];
-    p = 1;
-    for (int k = 0; k < 3; ++k) T[k] += p * y[i], p *= x[i];
+// Monotone cubic interpolation (Fritsch & Carlson 1980) of y(x), x increasing, at xq inside
+// [x0, xn]: the flume's run-up curve read at the experiments' H/d.
+double monotone_cubic(const std::vector<double>& x, const std::vector<double>& y, double xq) {
+  const std::size_t n = x.size();
+  if (n < 2 || !(xq >= x.front() && xq <= x.back())) return kNaN;
+  std::vector<double> sec(n - 1), m(n);
+  for (std::size_t i = 0; i + 1 < n; ++i) sec[i] = (y[i + 1] - y[i]) / (x[i + 1] - x[i]);
+  m[0] = sec[0];
+  m[n - 1] = sec[n - 2];
+  for (std::size_t i = 1; i + 1 < n; ++i)
+    m[i] = sec[i - 1] * sec[i] <= 0 ? 0.0 : 0.5 * (sec[i - 1] + sec[i]);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    if (sec[i] == 0) {
+      m[i] = m[i + 1] = 0;
+      continue;
+    }
+    const double a = m[i] / sec[i], b = m[i + 1] / sec[i], r = a * a + b * b;
+    if (r > 9) m[i] *= 3 / std::sqrt(r), m[i + 1] *= 3 / std::sqrt(r);
   }
-  Eigen::Matrix3d A;
-  A << S[0], S[1], S[2], S[1], S[2], S[3], S[2], S[3], S[4];
-  const Eigen::Vector3d c = A.ldlt().solve(Eigen::Vector3d(T[0], T[1], T[2]));
-  return [c](double v) { return c[0] + c[1] * v + c[2] * v * v; };
+  std::size_t i = 0;
+  while (i + 2 < n && xq > x[i + 1]) ++i;
+  const double h = x[i + 1] - x[i], t = (xq - x[i]) / h, t2 = t * t, t3 = t2 * t;
+  return (2 * t3 - 3 * t2 + 1) * y[i] + (t3 - 2 * t2 + t) * h * m[i] +
+         (-2 * t3 + 3 * t2) * y[i + 1] + (t3 - t2) * h * m[i + 1];
 }
 
 std::vector<WallRun> wall_runs;  // shared by runup and impact
@@ -357,37 +366,68 @@ void case_runup(Context& cx) {
   cx.md +=
       "Maximum run-up R (the highest water within one point spacing of the wall, every step) "
       "against Su & Mirie (1980) R/d = 2 eps + eps^2/2 + 3/4 eps^3, the Chan & Street (1970) "
-      "experiments (a quadratic fit through their points, which scatter by about 0.05) and "
-      "their SUMMAC points. Paper (Ren et al.): 0.87-3.65 % deviation.\n\n";
+      "experiments and their SUMMAC points. Paper (Ren et al.): 0.87-3.65 % deviation.\n\n";
   const Table ex = read_csv(cx.refs / "chan_street_1970_wall_runup_experiments.csv");
   const Table sp = read_csv(cx.refs / "chan_street_1970_wall_runup_summac_points.csv");
   const Table sc = read_csv(cx.refs / "chan_street_1970_wall_runup_summac_curve.csv");
-  const auto cs_fit = fit_quadratic(ex["H_over_d"], ex["R_over_d"]);
   std::vector<std::vector<std::string>> rows;
   json::Array js;
-  double worst_sm = 0, worst_cs = 0;
-  std::vector<double> sim, sm;
+  double worst_sm = 0;
+  std::vector<double> sim, sm, eps_ok, r_ok;
   for (const WallRun& w : wall_runs) {
-    const double th = su_mirie(w.eps), cs = cs_fit(w.eps);
+    const double th = su_mirie(w.eps);
     const double summac = interp(sp["H_over_d"], sp["R_over_d"], w.eps);
-    const double dsm = 100 * (w.R - th) / th, dcs = 100 * (w.R - cs) / cs;
+    const double dsm = 100 * (w.R - th) / th;
     if (w.eps <= 0.5 + 1e-9) worst_sm = std::max(worst_sm, std::abs(dsm));
-    worst_cs = std::max(worst_cs, std::abs(dcs));
     sim.push_back(w.R), sm.push_back(th);
-    rows.push_back({num(w.eps), num(w.R), num(th), pct(dsm), num(cs, 3), pct(dcs), num(summac, 3),
-                    cost_text(w.run)});
+    if (std::isfinite(w.R)) eps_ok.push_back(w.eps), r_ok.push_back(w.R);
+    rows.push_back({num(w.eps), num(w.R), num(th), pct(dsm), num(summac, 3), cost_text(w.run)});
     js.push_back(json::Object{{"eps", w.eps},
                               {"R_over_d", w.R},
                               {"su_mirie", th},
                               {"dev_su_mirie_pct", dsm},
-                              {"chan_street_fit", cs},
-                              {"dev_chan_street_pct", dcs},
                               {"wall_s", w.run.wall_s}});
   }
-  cx.md += md_table({"H/d", "R/d flume", "Su & Mirie", "deviation", "Chan & Street exp. (fit)",
-                     "deviation", "SUMMAC", "cost"},
-                    rows);
+  cx.md += md_table({"H/d", "R/d flume", "Su & Mirie", "deviation", "SUMMAC", "cost"}, rows);
   cx.md += "\nRMSE of R/d against Su & Mirie: " + num(rmse(sim, sm), 3) + "\n\n";
+
+  // Chan & Street's experiments, point by point: the flume's curve (monotone cubic through the
+  // sweep) and Su & Mirie read at each experiment's H/d. Repeated experiments at one H/d differ
+  // by up to 12 % (0.66 and 0.74 at 0.31; 1.36 and 1.51 at 0.55), so the measure is the RMS
+  // of the percent deviations, with their mean (the bias) and the worst beside it.
+  std::vector<std::vector<std::string>> erows;
+  std::vector<double> dev_fl, dev_th;
+  json::Array ejs;
+  for (std::size_t i = 0; i < ex.rows(); ++i) {
+    const double e = ex["H_over_d"][i], r = ex["R_over_d"][i];
+    if (e > 0.6 + 1e-9) continue;
+    const double fl = monotone_cubic(eps_ok, r_ok, e), th = su_mirie(e);
+    const double dfl = 100 * (fl - r) / r, dth = 100 * (th - r) / r;
+    if (std::isfinite(dfl)) dev_fl.push_back(dfl);
+    dev_th.push_back(dth);
+    erows.push_back({num(e), num(r), num(fl, 4), pct(dfl), num(th, 4), pct(dth)});
+    ejs.push_back(json::Object{{"eps", e}, {"R_over_d_exp", r}, {"R_over_d_flume", fl}});
+  }
+  auto stats = [](const std::vector<double>& v) {
+    double mean = 0, ms = 0, worst = 0;
+    for (double x : v) mean += x, ms += x * x, worst = std::max(worst, std::abs(x));
+    const double n = std::max<double>(1, double(v.size()));
+    return std::array<double, 3>{mean / n, std::sqrt(ms / n), worst};
+  };
+  const auto sf = stats(dev_fl), st = stats(dev_th);
+  cx.md += "Against the Chan & Street (1970) experiments up to H/d = 0.6:\n\n";
+  cx.md +=
+      md_table({"H/d", "R/d exp.", "R/d flume", "deviation", "Su & Mirie", "deviation"}, erows);
+  cx.md += "\nflume: RMS deviation " + pct(sf[1]) + ", mean " + pct(sf[0]) + ", worst " +
+           pct(sf[2]) + " over " + std::to_string(dev_fl.size()) +
+           " experiments; Su & Mirie's theory: RMS " + pct(st[1]) + ", mean " + pct(st[0]) +
+           ", worst " + pct(st[2]) + "\n\n";
+  cx.results.emplace_back("runup_chan_street",
+                          json::Value(json::Object{{"points", json::Value(ejs)},
+                                                   {"rms_dev_pct", sf[1]},
+                                                   {"mean_dev_pct", sf[0]},
+                                                   {"worst_dev_pct", sf[2]},
+                                                   {"su_mirie_rms_dev_pct", st[1]}}));
   cx.results.emplace_back("runup", json::Value(js));
   Figure f;
   f.title = "Run-up on a vertical wall";
@@ -408,10 +448,10 @@ void case_runup(Context& cx) {
   criterion(cx, dx < 0.011, worst_sm <= 3,
             "runup: R/d within 3 % of Su & Mirie for H/d = 0.1-0.5 at dx = 0.01 (worst " +
                 pct(worst_sm) + ")");
-  criterion(
-      cx, dx < 0.011, worst_cs <= 5,
-      "runup: R/d within 5 % of Chan & Street's experiments up to H/d = 0.6 at dx = 0.01 (worst " +
-          pct(worst_cs) + ")");
+  criterion(cx, dx < 0.011, dev_fl.size() >= 10 && sf[1] <= 5,
+            "runup: R/d within 5 % (RMS) of Chan & Street's experiments up to H/d = 0.6 at dx = "
+            "0.01 (RMS " +
+                pct(sf[1]) + ", worst single point " + pct(sf[2]) + ")");
 }
 
 // local maxima of y with a prominence of at least `frac` of the largest value
