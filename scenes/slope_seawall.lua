@@ -1,8 +1,11 @@
 -- A solitary wave shoals on a plane slope and hits a seawall at its top (Ren et al. 2025,
 -- Sec. 5). A flat stretch B, then the slope s = 1/10, 1/12 or 1/15 rising to a crest above
--- still water, where the seawall stands. A control volume two cells wide at the seawall's toe
--- gives the Froude number Fr = V / sqrt(g h) against t sqrt(g/h) (the paper's Figs. 21-23),
--- and the wall's force history.
+-- still water, where the seawall stands. A control volume two cells wide where still water
+-- meets the slope gives the Froude number (the paper's Figs. 21-23), and the wall's force
+-- history. `flume validate slope` plots Fr = V / sqrt(g d) against tau = (t - t_toe) sqrt(g/d),
+-- t_toe the time the incident crest passes the toe (gauge G2, its largest elevation before the
+-- control volume gets wet): the wave's time on the slope, free of the flat run B and the
+-- paddle's start-up, which the paper's flume need not share. The local depth at the toe is d.
 local d      = param("d", 0.2)          -- still water depth over the flat bed [m]
 local eps    = param("eps", 0.3)        -- incident H/d [-]
 local s      = param("s", 1 / 15)       -- slope gradient (rise over run)
@@ -20,7 +23,7 @@ piston { x = 0, wave = solitary { height = eps * d, depth = d } }
 slope  { x0 = B, gradient = s, x1 = x_top, name = "slope" }
 wall   { x = L, bottom = crest, name = "seawall" }
 gauge  { x = 0.5 * B, name = "G1" }
-gauge  { x = B, name = "G2" }
+gauge  { x = B, name = "G2" }                -- the toe: t_toe, the time origin of validate
 -- the control volume: two cells wide, just seaward of where still water meets the slope
 local x_shore = B + d / s
 control_volume { box = { x_shore - 2 * dx, 0, x_shore, crest + 0.3 }, name = "CV" }

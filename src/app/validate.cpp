@@ -532,39 +532,80 @@ void case_impact(Context& cx) {
 
 // --- slopes ----------------------------------------------------------------------------------
 
+// Ren et al. Figs. 21-23: the first Froude peak in the control volume at t sqrt(g/h) = 13.5, as
+// read off the figures, and the share of it we accept (the figures' reading error, our 0.01 s
+// output interval and the toe crossing's own error together) [-].
+constexpr double kSlopeFirstPeakPaper = 13.5;
+constexpr double kSlopeFirstPeakTol = 0.10;
+
 void case_slope(Context& cx) {
   const double d = 0.2;
   const double dx = cx.opt.quick ? 0.02 : 0.01;
+  const double tol = kSlopeFirstPeakTol * kSlopeFirstPeakPaper;
   cx.md += "## Slopes in front of a seawall (dx = " + num(dx) + " m)\n\n";
   cx.md +=
       "H/d = 0.3 over a 2 m flat bed, then slopes 1/10, 1/12, 1/15 up to a crest 0.25 m above "
       "the bed where the seawall stands. Froude number Fr = V / sqrt(g d) in a control volume "
-      "two cells wide where still water meets the slope, against t sqrt(g/d) (d the still depth "
-      "over the flat bed). Paper (Ren et al. Figs. 21-23): two Froude peaks, the first near t "
-      "sqrt(g/h) = 13.5.\n\n";
+      "two cells wide where still water meets the slope (d the still depth over the flat bed). "
+      "Paper (Ren et al. Figs. 21-23): two Froude peaks, the first near t sqrt(g/h) = " +
+      num(kSlopeFirstPeakPaper) +
+      ".\n\n"
+      "Time origin: t_toe, when the incident crest passes the toe (gauge G2 at x = B: its "
+      "largest elevation before the control volume first gets wet), tau = (t - t_toe) "
+      "sqrt(g/d). Measured from the toe, the time is the wave's history on the slope alone: it "
+      "no longer holds the flat run B/c (B = 2 m is this scene's choice, the paper's is not "
+      "known) nor the paddle's start-up lambda/c (Goring 1978, Ren et al. Eq. 7: the crest "
+      "starts lambda = 3.8/k behind the paddle, k = sqrt(3H/(4d^3)), c = sqrt(g(d + H))). The "
+      "local depth at the toe is d, so h = d; the seawall's foot is 0.05 m above still water "
+      "and has no depth to scale with. The "
+      "control volume is dry until the run-up tongue reaches it and its first peak is that "
+      "arrival, so an origin there would put the peak at 0 by construction. t sqrt(g/d) from "
+      "the paddle's start is kept as a column; tau s is the time up the slope in units of its "
+      "run d/s over sqrt(g d).\n\n";
   Figure fr{"Froude number in the control volume",
-            "t sqrt(g/d)",
+            "tau = (t - t_toe) sqrt(g/d), t_toe: incident crest at the toe",
             "Fr = V / sqrt(g d)",
             {},
+            "set key top right\nset arrow from " + num(kSlopeFirstPeakPaper) + ", graph 0 to " +
+                num(kSlopeFirstPeakPaper) +
+                ", graph 1 nohead dt 2 lc rgb 'black'\nset label 'Ren et al. first peak' at " +
+                num(kSlopeFirstPeakPaper) + ", graph 0.95 offset 0.5, 0"};
+  Figure fo{"Seawall force",
+            "tau = (t - t_toe) sqrt(g/d), t_toe: incident crest at the toe",
+            "F / (rho g d^2)",
+            {},
             "set key top right"};
-  Figure fo{"Seawall force", "t sqrt(g/d)", "F / (rho g d^2)", {}, "set key top right"};
   std::vector<std::vector<std::string>> rows;
   json::Array js;
-  bool two_peaks = true;
+  bool two_peaks = true, first_ok = true;
+  std::string counts, taus;
   for (const auto& [label, s] : std::vector<std::pair<std::string, double>>{
            {"1/10", 0.1}, {"1/12", 1.0 / 12}, {"1/15", 1.0 / 15}}) {
     char name[64];
     std::snprintf(name, sizeof name, "slope_%g_dx%g", s, dx);
     Run r = run_scene(cx, "slope_seawall.lua", {{"s", num(s, 8)}, {"dx", num(dx)}}, name);
+    const std::string sep = counts.empty() ? "" : ", ";
     if (!r.ok) {
-      rows.push_back({label, "-", "-", "-", cost_text(r)});
+      rows.push_back({label, "-", "-", "-", "-", "-", "-", cost_text(r)});
+      two_peaks = first_ok = false;
+      counts += sep + "-", taus += sep + "-";
       continue;
     }
     const Table cv = read_csv(r.dir / "control_volumes.csv");
+    // t_toe: the incident crest at G2 (x = B), before anything can come back from the shore
+    const Table g = read_csv(r.dir / "gauges.csv");
+    double t_wet = kNaN;
+    for (std::size_t i = 0; i < cv.rows() && !std::isfinite(t_wet); ++i)
+      if (cv["points"][i] > 0) t_wet = cv["t"][i];
+    std::vector<double> tg, eg;
+    for (std::size_t i = 0; i < g.rows() && !(g["t"][i] >= t_wet); ++i)
+      tg.push_back(g["t"][i]), eg.push_back(g["G2"][i]);
+    const double t_toe = tg.size() >= 3 ? peak(tg, eg).first : kNaN;
     Series sf{"s = " + label, {}, {}, "lines lw 2"};
-    std::vector<double> frs;
+    std::vector<double> frs, t_paddle;
     for (std::size_t i = 0; i < cv.rows(); ++i) {
-      sf.x.push_back(cv["t"][i] * std::sqrt(kGravity / d));
+      sf.x.push_back((cv["t"][i] - t_toe) * std::sqrt(kGravity / d));
+      t_paddle.push_back(cv["t"][i] * std::sqrt(kGravity / d));
       // Fr against the flat-bed depth, as the paper's axes
       const double depth = cv["depth"][i];
       const double V = cv["mean_speed"][i];
@@ -573,31 +614,47 @@ void case_slope(Context& cx) {
     }
     fr.series.push_back(sf);
     const std::vector<std::size_t> pk = peaks(frs, 0.1);
-    const double first = pk.empty() ? kNaN : sf.x[pk.front()];
-    two_peaks = two_peaks && pk.size() >= 2;
+    const double first = pk.empty() ? kNaN : t_paddle[pk.front()];
+    const double first_toe = pk.empty() ? kNaN : sf.x[pk.front()];
+    two_peaks = two_peaks && pk.size() == 2;
+    first_ok = first_ok && std::abs(first_toe - kSlopeFirstPeakPaper) <= tol;
+    counts += sep + std::to_string(pk.size()), taus += sep + num(first_toe, 4);
     const Table f = read_csv(r.dir / "forces.csv");
     Series sfo{"s = " + label, {}, {}, "lines lw 2"};
     double fmax = 0;
     for (std::size_t i = 0; i < f.rows(); ++i) {
-      sfo.x.push_back(f["t"][i] * std::sqrt(kGravity / d));
+      sfo.x.push_back((f["t"][i] - t_toe) * std::sqrt(kGravity / d));
       sfo.y.push_back(f["Fx"][i] / (kRho * kGravity * d * d));
       fmax = std::max(fmax, sfo.y.back());
     }
     fo.series.push_back(sfo);
-    rows.push_back({label, std::to_string(pk.size()), num(first, 4), num(fmax, 4), cost_text(r)});
+    rows.push_back({label, num(t_toe, 4), std::to_string(pk.size()), num(first_toe, 4),
+                    num(first_toe * s, 3), num(first, 4), num(fmax, 4), cost_text(r)});
     js.push_back(json::Object{{"slope", s},
                               {"froude_peaks", int(pk.size())},
+                              {"t_toe_s", t_toe},
+                              {"first_peak_tau_toe", first_toe},
                               {"first_peak_t_sqrt_g_d", first},
                               {"F_peak_over_rho_g_d2", fmax},
                               {"wall_s", r.wall_s}});
   }
   cx.md += md_table(
-      {"slope", "Froude peaks", "first peak at t sqrt(g/d)", "peak F/(rho g d^2)", "cost"}, rows);
+      {"slope", "t_toe [s]", "Froude peaks", "first peak at tau", "tau s",
+       "first peak at t sqrt(g/d), t from the paddle's start", "peak F/(rho g d^2)", "cost"},
+      rows);
   cx.md += "\n";
   cx.md += figure(cx, fr, "slope_froude.png");
   cx.md += figure(cx, fo, "slope_forces.png");
   cx.results.emplace_back("slope", json::Value(js));
-  criterion(cx, two_peaks, "slope: two Froude peaks for every slope");
+  const bool fine = dx < 0.011;
+  criterion(cx, fine, two_peaks,
+            "slope: exactly two Froude peaks (10 % prominence) for every slope, as Ren et al. "
+            "Figs. 21-23 (1/10, 1/12, 1/15: " +
+                counts + ")");
+  criterion(cx, fine, first_ok,
+            "slope: first Froude peak at tau = (t - t_toe) sqrt(g/d) within " + num(tol, 3) + " (" +
+                num(100 * kSlopeFirstPeakTol) + " %) of Ren et al. Figs. 21-23's t sqrt(g/h) = " +
+                num(kSlopeFirstPeakPaper) + " for every slope (1/10, 1/12, 1/15: " + taus + ")");
 }
 
 // --- dam break -------------------------------------------------------------------------------
