@@ -134,6 +134,42 @@ std::pair<double, double> peak(const std::vector<double>& t, const std::vector<d
   return {t[k] + s * dt, b - 0.25 * (a - c) * s};
 }
 
+std::pair<double, double> crest(const std::vector<double>& t, const std::vector<double>& y,
+                                double frac) {
+  const auto [tp, yp] = peak(t, y);
+  if (!std::isfinite(yp) || !(yp > 0)) return {tp, yp};
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < y.size(); ++i)
+    if (std::isfinite(y[i]) && (!std::isfinite(y[k]) || y[i] > y[k])) k = i;
+  std::size_t lo = k, hi = k;
+  while (lo > 0 && std::isfinite(y[lo - 1]) && y[lo - 1] >= frac * y[k]) --lo;
+  while (hi + 1 < y.size() && std::isfinite(y[hi + 1]) && y[hi + 1] >= frac * y[k]) ++hi;
+  if (hi - lo + 1 < 5) return {tp, yp};
+  // normal equations of y = a + b s + c s^2, s = t - t[k]
+  double S[5] = {0}, T[3] = {0};
+  for (std::size_t i = lo; i <= hi; ++i) {
+    const double s = t[i] - t[k];
+    double p = 1;
+    for (int m = 0; m < 5; ++m) S[m] += p, p *= s;
+    p = 1;
+    for (int m = 0; m < 3; ++m) T[m] += p * y[i], p *= s;
+  }
+  // Cramer's rule on the 3x3 system
+  auto det3 = [](double a, double b, double c, double d, double e, double f, double g, double h,
+                 double i) {
+    return a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g);
+  };
+  const double D = det3(S[0], S[1], S[2], S[1], S[2], S[3], S[2], S[3], S[4]);
+  if (!(std::abs(D) > 0)) return {tp, yp};
+  const double a = det3(T[0], S[1], S[2], T[1], S[2], S[3], T[2], S[3], S[4]) / D;
+  const double b = det3(S[0], T[0], S[2], S[1], T[1], S[3], S[2], T[2], S[4]) / D;
+  const double c = det3(S[0], S[1], T[0], S[1], S[2], T[1], S[2], S[3], T[2]) / D;
+  if (!(c < 0)) return {tp, yp};
+  const double sv = -b / (2 * c);
+  if (!(t[k] + sv >= t[lo] && t[k] + sv <= t[hi])) return {tp, yp};
+  return {t[k] + sv, a + b * sv + c * sv * sv};
+}
+
 std::string plot(const Figure& f, const fs::path& png) {
   const fs::path dat = fs::path(png).replace_extension(".dat");
   const fs::path gp = fs::path(png).replace_extension(".gp");

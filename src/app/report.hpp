@@ -15,8 +15,8 @@ struct Table {
   std::vector<std::string> names;
   std::vector<std::vector<double>> cols;
   std::vector<std::vector<std::string>> text;
-  int col(const std::string& name) const;   // -1 if absent
-  const std::vector<double>& operator[](const std::string& name) const;   // throws if absent
+  int col(const std::string& name) const;                                // -1 if absent
+  const std::vector<double>& operator[](const std::string& name) const;  // throws if absent
   std::size_t rows() const { return cols.empty() ? 0 : cols.front().size(); }
   // the rows whose text in column `key` equals `value`
   Table where(const std::string& key, const std::string& value) const;
@@ -33,6 +33,13 @@ double interp(const std::vector<double>& x, const std::vector<double>& y, double
 // Time and value of the maximum of y(t), refined by a parabola through the three samples
 // around the largest sample.
 std::pair<double, double> peak(const std::vector<double>& t, const std::vector<double>& y);
+// Time and value of the crest of a noisy hump y(t): the vertex of a least-squares parabola
+// through the samples around the largest one that stay above `frac` of it (at least 5; else
+// peak()). A gauge's column integral jitters by ~1 % of H as points cross the column's edges;
+// the largest sample picks the jitter up, the fit averages it out. On a sech^2 crest the
+// parabola over its top tenth reads the height 0.2 % low.
+std::pair<double, double> crest(const std::vector<double>& t, const std::vector<double>& y,
+                                double frac = 0.9);
 
 // A figure drawn by gnuplot into a PNG. Each series is a data block; style is a gnuplot
 // "with ..." clause ("lines lw 2", "points pt 7 ps 1.2", ...).
@@ -44,7 +51,7 @@ struct Series {
 struct Figure {
   std::string title, xlabel, ylabel;
   std::vector<Series> series;
-  std::string extra;   // more gnuplot commands (ranges, key position)
+  std::string extra;  // more gnuplot commands (ranges, key position)
 };
 // Writes FILE.dat and FILE.gp next to `png` and runs gnuplot. Returns "" when the PNG was
 // made, else why not (gnuplot missing or failed): the report says so instead of the figure.

@@ -164,7 +164,7 @@ FlatResult flat_run(Context& cx, double dx, const std::string& scheme) {
   std::vector<double> sim_all, th_all;
   for (std::size_t k = 1; k < g.names.size(); ++k) {
     const double x = fr.run.summary["gauges"].as_array()[k - 1]["x"].as_number();
-    const auto [tc, ec] = peak(t, g.cols[k]);
+    const auto [tc, ec] = crest(t, g.cols[k]);
     fr.gx.push_back(x);
     fr.crest_t.push_back(tc);
     fr.crest_eta.push_back(ec);

@@ -38,7 +38,7 @@ double gauge_elevation(const State<T>& s, double x, double half_width, double st
     const T xi = p.x[0][i];
     if (xi <= lo || xi >= hi) continue;
     const double w = (1.0 - std::abs(double(xi) - x) * inv) * inv;  // hat, unit integral
-    depth += w * double(p.vol0[i]) * (1.0 + double(p.dJ[i]));
+    depth += w * double(p.vol0[i]);  // m_p / rho0: the column's mass as still-water depth
   }
   return depth - still;
 }
@@ -159,7 +159,7 @@ void Probes<T>::record(const State<T>& s) {
   if (!d.gauges.empty()) {
     std::string row = t;
     for (std::size_t g = 0; g < d.gauges.size(); ++g) {
-      const double eta = gauge_elevation(s, d.gauges[g].x, model_.dx, still);
+      const double eta = gauge_elevation(s, d.gauges[g].x, kGaugeHalfWidth * model_.dx, still);
       last_eta_[g] = eta;
       if (eta > eta_max_[g]) eta_max_[g] = eta, eta_max_t_[g] = s.t;
       row += ',';

@@ -8,10 +8,13 @@
 //   control_volumes.csv t, cv, points, volume, mean_speed, depth, froude
 //   fronts.csv          t, front, x: the farthest water within a band above the bed [m]
 //
-// A gauge cannot be fooled by a splash: it measures the water column's volume, not its highest
-// point. The local depth is the points' volume spread along x with a hat of half-width dx,
-// h(x) = sum_p V_p W(x_p - x) with W(s) = (1 - |s|/dx)/dx, so eta = h - d. Drops above the
-// surface add only their own (small) volume.
+// A gauge cannot be fooled by a splash: it measures the water column's mass, not its highest
+// point. The local depth is the points' mass as still water, m_p/rho0 (their volume at rest, so
+// the column's compression, ~0.3 % of H under a crest, does not read as a lower surface), spread
+// along x with a hat of half-width b = kGaugeHalfWidth dx: h(x) = sum_p (m_p/rho0) W(x_p - x),
+// W(s) = (1 - |s|/b)/b, so eta = h - d. Drops above the surface add only their own mass. The hat
+// spans 8 columns of points (ppc 4): narrower, points crossing its edges make the series jitter
+// by ~1 % of H; it lowers a solitary crest by (k b)^2/6 of H, 4e-4 at H/d = 0.5, dx = 0.01 m.
 #pragma once
 
 #include <filesystem>
@@ -24,13 +27,16 @@
 
 namespace flume {
 
+// Half-width of a gauge's averaging hat, in cells [-] (see the top of this file).
+inline constexpr double kGaugeHalfWidth = 2.0;
+
 struct ForceSample {
   double t;       // [s]
   double fx, fz;  // [N/m]
   double m;       // [N m/m]
 };
 
-// Column-volume free-surface elevation above `still` [m] at x [m] (see header).
+// Column-mass free-surface elevation above `still` [m] at x [m] (see header).
 template <class T>
 double gauge_elevation(const State<T>& s, double x, double half_width, double still);
 
