@@ -8,25 +8,15 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "simpson.hpp"
 #include "wave/exact_solitary.hpp"
 #include "wave/solitary.hpp"
 
 using flume::kGravity;
+using flume::test::simpson;
 using flume::wave::ExactSolitaryWave;
 using flume::wave::Order;
 using flume::wave::SolitaryWave;
-
-namespace {
-
-template <class F>
-double simpson(F f, double a, double b, int n) {
-  const double h = (b - a) / n;
-  double sum = f(a) + f(b);
-  for (int i = 1; i < n; ++i) sum += (i % 2 ? 4.0 : 2.0) * f(a + i * h);
-  return sum * h / 3.0;
-}
-
-}  // namespace
 
 TEST_CASE("exact wave: Bernoulli holds on the surface, the crest is H, the profile symmetric") {
   for (double eps : {0.05, 0.3, 0.5, 0.7}) {

@@ -8,8 +8,10 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "simpson.hpp"
 #include "wave/piston.hpp"
 
+using flume::test::simpson;
 using flume::wave::FluxPiston;
 using flume::wave::GoringPiston;
 using flume::wave::KdvPiston;
@@ -19,14 +21,6 @@ using flume::wave::PistonTrajectory;
 using flume::wave::SolitaryWave;
 
 namespace {
-
-template <class F>
-double simpson(F f, double a, double b, int n) {
-  const double h = (b - a) / n;
-  double sum = f(a) + f(b);
-  for (int i = 1; i < n; ++i) sum += (i % 2 ? 4.0 : 2.0) * f(a + i * h);
-  return sum * h / 3.0;
-}
 
 // max |X_a(t) - X_b(t)| over both motions [m]
 template <class A, class B>

@@ -9,22 +9,15 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "simpson.hpp"
 #include "wave/solitary.hpp"
 
 using flume::kGravity;
+using flume::test::simpson;
 using flume::wave::Order;
 using flume::wave::SolitaryWave;
 
 namespace {
-
-// composite Simpson rule on [a, b] with n (even) intervals
-template <class F>
-double simpson(F f, double a, double b, int n) {
-  const double h = (b - a) / n;
-  double sum = f(a) + f(b);
-  for (int i = 1; i < n; ++i) sum += (i % 2 ? 4.0 : 2.0) * f(a + i * h);
-  return sum * h / 3.0;
-}
 
 // residuals of one wave, normalized by d and sqrt(g d), maximized over the wave
 struct Residuals {
