@@ -234,10 +234,12 @@ void case_flat(Context& cx) {
   cx.md +=
       "A piston makes the wave (theory \"" + cx.opt.paddle +
       "\"; Goring's first-order paddle makes a KdV pulse, a few percent short of the volume of "
-      "a solitary wave of its height, which sinks as it reshapes; \"third\" drives the paddle "
-      "with the third-order wave); gauges G1-G4 at x = 2.5, 5, 7.5, 10 m; probe arrays "
+      "a solitary wave of its height, which sinks as it reshapes; \"third\" and \"exact\" "
+      "drive it with the third-order and the fully nonlinear wave); gauges G1-G4 at x = 2.5, 5, "
+      "7.5, 10 m; probe arrays "
       "V1-V5 0.25 m apart around the crest at t = 3 s. Reference: third-order theory "
-      "(Grimshaw 1971; celerity Fenton 1972), aligned at each gauge's crest. RMSE of eta/d over "
+      "(Grimshaw 1971; celerity Fenton 1972), aligned at each gauge's crest; crest height and "
+      "time from a parabola through the top tenth of each gauge's series. RMSE of eta/d over "
       "the wave (eta > 1 % of H); percent deviation (Eq. 32) where eta > 20 % of H. Paper (Ren "
       "et al., dx = 0.01 m): RMSE 0.0053-0.0117, deviation 0.52-1.33 %; velocity RMSE "
       "1.4e-3 to 4.3e-3.\n\n";
