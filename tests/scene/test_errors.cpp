@@ -117,7 +117,7 @@ TEST_CASE("enums list their valid choices") {
   check_all({
       {with_base(
            "piston {\n  wave = solitary { height = 0.05, depth = 0.2, theory = \"gorin\" } }"),
-       "t.lua:5: piston.wave.theory: expected one of goring, kdv, third, got \"gorin\""},
+       "t.lua:5: piston.wave.theory: expected one of goring, kdv, third, exact, got \"gorin\""},
       {"flume { length = 2.5, height = 0.6, boundary = \"slipp\" }",
        "t.lua:1: flume.boundary: expected one of slip, no_slip, got \"slipp\""},
       {with_base("solver { scheme = 4 }"),

@@ -1,4 +1,4 @@
--- expect: piston.wave.theory: expected one of goring, kdv, third, got "gorin"
+-- expect: piston.wave.theory: expected one of goring, kdv, third, exact, got "gorin"
 -- line: 7
 flume { length = 2.5, height = 0.6 }
 water { depth = 0.2 }
