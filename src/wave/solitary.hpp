@@ -23,9 +23,9 @@
 //
 // Validity: above eps ~ 0.3 the series lose accuracy; the fully nonlinear solution (Tanaka 1986;
 // flume computes it in exact_solitary.hpp) is then the reference: at eps = 0.5 the third-order
-// celerity is 0.14 % high and its volume 2.4 % low. The series are evaluated as given at any allowed eps; at eps = 0.5 the
-// third-order u at still-water level already peaks off the crest and, under the crest, is lower
-// there than at the bed, a sign that the series is past its range.
+// celerity is 0.14 % high and its volume 2.4 % low. The series are evaluated as given at any
+// allowed eps; at eps = 0.5 the third-order u at still-water level already peaks off the crest
+// and, under the crest, is lower there than at the bed, a sign that the series is past its range.
 #pragma once
 
 #include <string_view>
