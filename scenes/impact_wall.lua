@@ -8,6 +8,7 @@ local layout = param("layout", "ren")
 local eps    = param("eps", 0.5)        -- H/d for the "ren" layout [-]
 local dx     = param("dx", 0.01)        -- cell size [m]
 local scheme = param("scheme", "paper")
+local theory = param("theory", "goring") -- paddle: goring (the paper's), kdv, third or exact
 local frames = param("frames", false)
 
 local d, H, L
@@ -22,7 +23,7 @@ end
 
 flume  { length = L, height = 3.5 * d, dx = dx, ppc = 4 }
 water  { depth = d }
-piston { x = 0, wave = solitary { height = H, depth = d } }
+piston { x = 0, wave = solitary { height = H, depth = d, theory = theory } }
 wall   { x = L, name = "seawall" }
 gauge  { x = L - 0.5, name = "G1" }
 force  { body = "seawall", about = { L, 0 } }   -- moment about the wall's foot

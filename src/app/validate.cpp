@@ -545,7 +545,8 @@ void case_impact(Context& cx) {
   criterion(cx, single_ok, "impact: a single force peak for H/d <= 0.3");
   criterion(cx, double_ok, "impact: a double force peak for H/d >= 0.5");
   if (!cx.opt.quick) {
-    Run h = run_scene(cx, "impact_wall.lua", {{"layout", "hess"}}, "impact_hess");
+    Run h = run_scene(cx, "impact_wall.lua", {{"layout", "hess"}, {"theory", cx.opt.paddle}},
+                      "impact_hess_" + cx.opt.paddle);
     if (h.ok) {
       const Table fo = read_csv(h.dir / "forces.csv");
       const double dh = 0.3;
