@@ -361,6 +361,30 @@ void ensure_wall_runs(Context& cx) {
   }
 }
 
+// With --fine: the run-up sweep again at dx = 0.005 m (about 4.5 minutes a run on 2 cores),
+// against Su & Mirie; a convergence check, not a criterion of its own.
+void runup_fine(Context& cx) {
+  const double dx = 0.005;
+  cx.md += "\nThe same sweep at dx = " + num(dx) + " m (--fine):\n\n";
+  std::vector<std::vector<std::string>> rows;
+  json::Array js;
+  double worst = 0;
+  for (double eps : {0.1, 0.2, 0.3, 0.4, 0.5, 0.6}) {
+    char name[64];
+    std::snprintf(name, sizeof name, "runup_%s_eps%g_dx%g", cx.opt.paddle.c_str(), eps, dx);
+    const Run r = run_scene(cx, "runup_wall.lua",
+                            {{"eps", num(eps)}, {"dx", num(dx)}, {"theory", cx.opt.paddle}}, name);
+    const double R = r.ok ? r.summary["runup"].as_array()[0]["runup_max_over_d"].as_number() : kNaN;
+    const double th = su_mirie(eps), dev = 100 * (R - th) / th;
+    if (eps <= 0.5 + 1e-9) worst = std::max(worst, std::isfinite(dev) ? std::abs(dev) : 1e9);
+    rows.push_back({num(eps), num(R), num(th), pct(dev), cost_text(r)});
+    js.push_back(json::Object{{"eps", eps}, {"R_over_d", R}, {"dev_su_mirie_pct", dev}});
+  }
+  cx.md += md_table({"H/d", "R/d flume", "Su & Mirie", "deviation", "cost"}, rows);
+  cx.md += "\nworst deviation for H/d = 0.1-0.5 at dx = " + num(dx) + " m: " + pct(worst) + "\n\n";
+  cx.results.emplace_back("runup_fine", json::Value(js));
+}
+
 void case_runup(Context& cx) {
   ensure_wall_runs(cx);
   const double dx = cx.opt.quick ? 0.02 : 0.01;
@@ -450,6 +474,7 @@ void case_runup(Context& cx) {
   criterion(cx, dx < 0.011, worst_sm <= 3,
             "runup: R/d within 3 % of Su & Mirie for H/d = 0.1-0.5 at dx = 0.01 (worst " +
                 pct(worst_sm) + ")");
+  if (cx.opt.fine) runup_fine(cx);
   criterion(cx, dx < 0.011, dev_fl.size() >= 10 && sf[1] <= 5,
             "runup: R/d within 5 % (RMS) of Chan & Street's experiments up to H/d = 0.6 at dx = "
             "0.01 (RMS " +
