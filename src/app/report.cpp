@@ -119,10 +119,18 @@ double interp(const std::vector<double>& x, const std::vector<double>& y, double
   return kNaN;
 }
 
-std::pair<double, double> peak(const std::vector<double>& t, const std::vector<double>& y) {
+namespace {
+// index of the largest finite sample (0 when there is none)
+std::size_t argmax_finite(const std::vector<double>& y) {
   std::size_t k = 0;
   for (std::size_t i = 0; i < y.size(); ++i)
     if (std::isfinite(y[i]) && (!std::isfinite(y[k]) || y[i] > y[k])) k = i;
+  return k;
+}
+}  // namespace
+
+std::pair<double, double> peak(const std::vector<double>& t, const std::vector<double>& y) {
+  const std::size_t k = argmax_finite(y);
   if (y.empty() || !std::isfinite(y[k])) return {kNaN, kNaN};
   if (k == 0 || k + 1 >= y.size()) return {t[k], y[k]};
   // parabola through (t[k-1], t[k], t[k+1]) on a uniform sampling
@@ -138,9 +146,7 @@ std::pair<double, double> crest(const std::vector<double>& t, const std::vector<
                                 double frac) {
   const auto [tp, yp] = peak(t, y);
   if (!std::isfinite(yp) || !(yp > 0)) return {tp, yp};
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < y.size(); ++i)
-    if (std::isfinite(y[i]) && (!std::isfinite(y[k]) || y[i] > y[k])) k = i;
+  const std::size_t k = argmax_finite(y);
   std::size_t lo = k, hi = k;
   while (lo > 0 && std::isfinite(y[lo - 1]) && y[lo - 1] >= frac * y[k]) --lo;
   while (hi + 1 < y.size() && std::isfinite(y[hi + 1]) && y[hi + 1] >= frac * y[k]) ++hi;

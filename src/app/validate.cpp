@@ -24,7 +24,7 @@
 #include <cstdio>
 #include <ctime>
 #include <fstream>
-#include <functional>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -346,19 +346,24 @@ double monotone_cubic(const std::vector<double>& x, const std::vector<double>& y
 
 std::vector<WallRun> wall_runs;  // shared by runup and impact
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// One run of runup_wall.lua with the paddle of the options.
+WallRun wall_run(Context& cx, double eps, double dx) {
+  WallRun w;
+  w.eps = eps;
+  char name[64];
+  std::snprintf(name, sizeof name, "runup_%s_eps%g_dx%g", cx.opt.paddle.c_str(), eps, dx);
+  w.run = run_scene(cx, "runup_wall.lua",
+                    {{"eps", num(eps)}, {"dx", num(dx)}, {"theory", cx.opt.paddle}}, name);
+  if (w.run.ok) w.R = w.run.summary["runup"].as_array()[0]["runup_max_over_d"].as_number();
+  return w;
+}
+
 void ensure_wall_runs(Context& cx) {
   if (!wall_runs.empty()) return;
   const double dx = cx.opt.quick ? 0.02 : 0.01;
-  for (double eps : {0.1, 0.2, 0.3, 0.4, 0.5, 0.6}) {
-    WallRun w;
-    w.eps = eps;
-    char name[64];
-    std::snprintf(name, sizeof name, "runup_%s_eps%g_dx%g", cx.opt.paddle.c_str(), eps, dx);
-    w.run = run_scene(cx, "runup_wall.lua",
-                      {{"eps", num(eps)}, {"dx", num(dx)}, {"theory", cx.opt.paddle}}, name);
-    if (w.run.ok) w.R = w.run.summary["runup"].as_array()[0]["runup_max_over_d"].as_number();
-    wall_runs.push_back(w);
-  }
+  for (double eps : {0.1, 0.2, 0.3, 0.4, 0.5, 0.6}) wall_runs.push_back(wall_run(cx, eps, dx));
 }
 
 // With --fine: the run-up sweep again at dx = 0.005 m (about 4.5 minutes a run on 2 cores),
@@ -370,15 +375,12 @@ void runup_fine(Context& cx) {
   json::Array js;
   double worst = 0;
   for (double eps : {0.1, 0.2, 0.3, 0.4, 0.5, 0.6}) {
-    char name[64];
-    std::snprintf(name, sizeof name, "runup_%s_eps%g_dx%g", cx.opt.paddle.c_str(), eps, dx);
-    const Run r = run_scene(cx, "runup_wall.lua",
-                            {{"eps", num(eps)}, {"dx", num(dx)}, {"theory", cx.opt.paddle}}, name);
-    const double R = r.ok ? r.summary["runup"].as_array()[0]["runup_max_over_d"].as_number() : kNaN;
-    const double th = su_mirie(eps), dev = 100 * (R - th) / th;
-    if (eps <= 0.5 + 1e-9) worst = std::max(worst, std::isfinite(dev) ? std::abs(dev) : 1e9);
-    rows.push_back({num(eps), num(R), num(th), pct(dev), cost_text(r)});
-    js.push_back(json::Object{{"eps", eps}, {"R_over_d", R}, {"dev_su_mirie_pct", dev}});
+    const WallRun w = wall_run(cx, eps, dx);
+    const double th = su_mirie(eps), dev = 100 * (w.R - th) / th;
+    // a failed run fails the sweep: its deviation is infinite
+    if (eps <= 0.5 + 1e-9) worst = std::max(worst, std::isfinite(dev) ? std::abs(dev) : kInf);
+    rows.push_back({num(eps), num(w.R), num(th), pct(dev), cost_text(w.run)});
+    js.push_back(json::Object{{"eps", eps}, {"R_over_d", w.R}, {"dev_su_mirie_pct", dev}});
   }
   cx.md += md_table({"H/d", "R/d flume", "Su & Mirie", "deviation", "cost"}, rows);
   cx.md += "\nworst deviation for H/d = 0.1-0.5 at dx = " + num(dx) + " m: " + pct(worst) + "\n\n";

@@ -84,8 +84,8 @@ bool petviashvili(Grid& g, double f2, RVec& eta) {
   const std::size_t n = eta.size();
   const double scale = std::max(1e-300, *std::max_element(eta.begin(), eta.end()));
   RVec q(n), p(n);
+  CVec h = g.forward(eta);  // eta's spectrum; each iterate's is the one it was made from
   for (int it = 0; it < 20000; ++it) {
-    const CVec h = g.forward(eta);
     const RVec keta = g.apply(h, [&](std::size_t j) { return g.kcot[j]; });
     for (std::size_t j = 0; j < n; ++j) {
       q[j] = eta[j] * eta[j];
@@ -107,6 +107,7 @@ bool petviashvili(Grid& g, double f2, RVec& eta) {
     double diff = 0;
     for (std::size_t j = 0; j < n; ++j) diff = std::max(diff, std::abs(next[j] - eta[j]));
     eta = next;
+    h = std::move(nh);
     if (!std::isfinite(diff)) return false;
     if (diff < 1e-13 * scale) return true;
   }
@@ -156,9 +157,9 @@ ExactSolitaryWave::ExactSolitaryWave(double height, double depth) : height_(heig
   int n = 1024;
   while (n < 1 << 17 && 2 * half / n > 0.1 / kappa) n *= 2;
 
-  // secant on F for the crest height e_t, each step solving (B) at fixed F from the last
-  // profile; f_a is the first guess and becomes the answer, eta the profile
-  auto solve = [&](Grid& g, double e_t, double& f_a, RVec& eta) {
+  // secant on F for the crest height e, each step solving (B) at fixed F from the last profile;
+  // f_a is the first guess and becomes the answer, eta the profile
+  auto solve = [&](Grid& g, RVec& eta) {
     const std::size_t crest = std::size_t(g.n / 2);
     auto height_at = [&](double f, RVec& prof) {
       if (!petviashvili(g, f * f, prof))
@@ -168,11 +169,11 @@ ExactSolitaryWave::ExactSolitaryWave(double height, double depth) : height_(heig
     };
     RVec pa = eta;
     double a_a = height_at(f_a, pa);
-    double f_b = f_a * (1 + 1e-5 * (a_a > e_t ? -1 : 1));
+    double f_b = f_a * (1 + 1e-5 * (a_a > e ? -1 : 1));
     RVec pb = pa;
     double a_b = height_at(f_b, pb);
-    for (int it = 0; it < 60 && std::abs(a_b - e_t) > 1e-12 * e_t && a_b != a_a; ++it) {
-      const double f_c = f_b + (e_t - a_b) * (f_b - f_a) / (a_b - a_a);
+    for (int it = 0; it < 60 && std::abs(a_b - e) > 1e-12 * e && a_b != a_a; ++it) {
+      const double f_c = f_b + (e - a_b) * (f_b - f_a) / (a_b - a_a);
       f_a = f_b;
       a_a = a_b;
       pa = pb;
@@ -180,40 +181,33 @@ ExactSolitaryWave::ExactSolitaryWave(double height, double depth) : height_(heig
       a_b = height_at(f_b, pb);
     }
     // the inner iteration stops at 1e-13 of the crest height; 1e-11 is what that allows
-    if (!(std::abs(a_b - e_t) <= 1e-11 * e_t))
+    if (!(std::abs(a_b - e) <= 1e-11 * e))
       throw NumericalError("exact solitary wave H/d = " + fmt(e) +
                            ": the crest height did not converge (got " + fmt(a_b) + ")");
     eta = pb;
     f_a = f_b;
   };
 
-  // solve at crest height e_t, then refine the grid until the spectrum is resolved, starting
-  // each time from the coarser answer
+  // from the KdV profile; then refine the grid until the spectrum is resolved, starting each
+  // time from the coarser answer
   Grid g(n, 2 * half / n);
   RVec eta(static_cast<std::size_t>(n));
-  auto resolve = [&](double e_t, double& f) {
-    solve(g, e_t, f, eta);
-    while (spectral_tail(g, eta) >= 1e-12) {
-      if (n >= 1 << 17)
-        throw NumericalError("exact solitary wave H/d = " + fmt(e) +
-                             ": not resolved on 131072 points");
-      Grid fine(2 * n, g.da / 2);
-      eta = fine.inverse(pad(g.forward(eta), 2));
-      g = std::move(fine);
-      n *= 2;
-      solve(g, e_t, f, eta);
-    }
-  };
-  // the KdV profile as the first guess
-  auto kdv = [&](double e_t) {
-    const double k0 = std::sqrt(0.75 * e_t);
-    for (int j = 0; j < n; ++j) {
-      const double ch = std::cosh(k0 * (j - n / 2) * g.da);
-      eta[std::size_t(j)] = e_t / (ch * ch);
-    }
-  };
-  kdv(e);
-  resolve(e, f_a);
+  const double k0 = std::sqrt(0.75 * e);
+  for (int j = 0; j < n; ++j) {
+    const double ch = std::cosh(k0 * (j - n / 2) * g.da);
+    eta[std::size_t(j)] = e / (ch * ch);
+  }
+  solve(g, eta);
+  while (spectral_tail(g, eta) >= 1e-12) {
+    if (n >= 1 << 17)
+      throw NumericalError("exact solitary wave H/d = " + fmt(e) +
+                           ": not resolved on 131072 points");
+    Grid fine(2 * n, g.da / 2);
+    eta = fine.inverse(pad(g.forward(eta), 2));
+    g = std::move(fine);
+    n *= 2;
+    solve(g, eta);
+  }
   froude_ = f_a;
   n_ = n;
 

@@ -25,7 +25,8 @@
 //   form, so a piston driven by this profile makes this wave (wave/piston.hpp).
 // Physical profile: eta(x) is read from a table of (X, Eta) on a grid 16 times finer than the
 // solution's (spectral interpolation), by cubic Hermite interpolation with spectral slopes, in
-// alpha, after inverting X(alpha) by Newton's method: interpolation error below 1e-11 H.
+// alpha, after inverting X(alpha) by Newton's method (its quadrature gives the spectral volume to
+// 1e-9, a test).
 #pragma once
 
 #include <vector>

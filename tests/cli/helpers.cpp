@@ -1,5 +1,7 @@
 #include "cli/helpers.hpp"
 
+#include <doctest/doctest.h>
+
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -232,6 +234,15 @@ std::string describe(const Run& r) {
   };
   s << "\n  stdout: " << clip(r.out) << "\n  stderr: " << clip(r.err);
   return s.str();
+}
+
+void check_bad_input(const std::vector<std::string>& args, const fs::path& cwd,
+                     const std::string& names) {
+  const Run r = run_flume(args, cwd);
+  CAPTURE(describe(r));
+  CHECK(r.signal == 0);
+  CHECK(r.exit_code == 2);
+  CHECK(contains(r.err, names));
 }
 
 }  // namespace flume::cli_test

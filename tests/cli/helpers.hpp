@@ -80,4 +80,9 @@ PngSize png_size(const fs::path& p);
 bool contains(const std::string& text, const std::string& part);
 std::string describe(const Run& r);  // command, exit code, time and both streams, for CAPTURE
 
+// Runs flume with `args` in `cwd` and checks that it is refused as bad input: exit code 2, no
+// signal, and a message on stderr that contains `names` (the option or key at fault).
+void check_bad_input(const std::vector<std::string>& args, const fs::path& cwd,
+                     const std::string& names);
+
 }  // namespace flume::cli_test

@@ -62,11 +62,7 @@ TEST_CASE("flume bench with a bad option is bad input") {
   for (const Case& c : bad) {
     std::vector<std::string> args{"bench"};
     args.insert(args.end(), c.args.begin(), c.args.end());
-    const Run r = run_flume(args, tmp.path());
-    CAPTURE(describe(r));
-    CHECK(r.signal == 0);
-    CHECK(r.exit_code == 2);
-    CHECK(contains(r.err, c.names));
+    check_bad_input(args, tmp.path(), c.names);
   }
   CHECK(files_below(tmp.path()).empty());
 }

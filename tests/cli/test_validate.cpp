@@ -38,11 +38,7 @@ TEST_CASE("flume validate with a bad case or option is bad input and writes noth
     std::vector<std::string> args{"validate"};
     args.insert(args.end(), c.args.begin(), c.args.end());
     args.insert(args.end(), {"--out", "report"});
-    const Run r = run_flume(args, tmp.path());
-    CAPTURE(describe(r));
-    CHECK(r.signal == 0);
-    CHECK(r.exit_code == 2);
-    CHECK(contains(r.err, c.names));
+    check_bad_input(args, tmp.path(), c.names);
   }
   CHECK(files_below(tmp.path()).empty());
 }
