@@ -7,6 +7,7 @@
 local d      = param("d", 0.2)          -- still water depth [m]
 local H      = param("H", 0.1)          -- wave height [m]
 local dx     = param("dx", 0.01)        -- cell size [m]
+local ppc    = param("ppc", 4)          -- points per cell, the paper's 4 (9: see README)
 local length = param("length", 15.0)    -- flume length [m]
 local until_t = param("until_t", 8.0)   -- [s]
 local scheme = param("scheme", "paper")
@@ -17,9 +18,11 @@ local theory = param("theory", incident == "wave" and "exact" or "goring")
 -- from the paddle [m] (app/calibrate.hpp); 0: driven for H itself, as the paper's
 local calibrate = param("calibrate", 0)
 local precision = param("precision", "f64")
+-- artificial sound speed Cs [m/s]; 0: flume's default, 10x the dam-break front 2 sqrt(g (d + H))
+local sound_speed = param("sound_speed", 0)
 local frames = param("frames", false)
 
-flume  { length = length, height = 2.5 * d, dx = dx, ppc = 4 }
+flume  { length = length, height = 2.5 * d, dx = dx, ppc = ppc }
 if incident ~= "wave" then water { depth = d } end
 -- KdV's k = sqrt(3 H / (4 d^3)); the exact wave decays as exp(-kappa |x|) with
 -- tan(kappa d)/(kappa d) = F^2 (F^2 from the third-order celerity): below 1e-3 H beyond tail
@@ -50,4 +53,5 @@ for i = 1, 5 do
 end
 output { until_t = until_t, every = 0.02, frames = frames }
 render { region = { 0, 0, length, 2 * d } }
-solver { scheme = scheme, precision = precision }
+solver { scheme = scheme, precision = precision,
+         sound_speed = sound_speed > 0 and sound_speed or nil }

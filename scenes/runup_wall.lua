@@ -9,6 +9,7 @@
 local d      = param("d", 0.2)          -- still water depth [m]
 local eps    = param("eps", 0.3)        -- H/d [-]
 local dx     = param("dx", 0.01)        -- cell size [m] (the paper's resolution)
+local ppc    = param("ppc", 4)          -- points per cell, the paper's 4
 local scheme = param("scheme", "paper") -- paper or apic
 local incident = param("incident", "piston") -- piston or wave
 -- piston: goring (the paper's), kdv, third or exact; wave in the water: exact or third
@@ -30,7 +31,7 @@ local t_wall = incident == "wave" and tail / c or (2.5 + 3.8 / k) / c
 local until_t = param("until_t", t_wall + 1.2)   -- [s]
 local frames = param("frames", false)
 
-flume  { length = L, height = 0.7, dx = dx, ppc = 4 }
+flume  { length = L, height = 0.7, dx = dx, ppc = ppc }
 if incident == "wave" then
   water { depth = d, wave = solitary { height = eps * d, depth = d, theory = theory },
           crest = L - tail }

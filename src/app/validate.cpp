@@ -144,6 +144,7 @@ enum class FlatWave { piston, calibrated, placed };
 struct FlatResult {
   double dx;
   FlatWave how = FlatWave::piston;
+  int ppc = 4;
   std::string label;
   Run run;
   std::vector<double> gx, crest_eta, crest_t;
@@ -153,14 +154,28 @@ struct FlatResult {
 
 constexpr double kCalibrateAt = 2.5;  // [m] G1
 
-FlatResult flat_run(Context& cx, double dx, const std::string& scheme, FlatWave how) {
+// The flat flume's points per cell beyond the paper's 4 (2 x 2): 3 x 3 points keep a solitary
+// wave's height (dx = 0.02 m, placed exact wave, 2-14 m: -0.34 % H per m with 4, +0.01 % with
+// 9, whatever the FLIP share, the time step or the sound speed), at 2.25 times the points. The
+// flat flume moves no water faster than the crest's celerity c = 1.72 m/s (no dry-bed front, the
+// default's 2 sqrt(g h) = 3.4 m/s), so Cs = 10 c keeps its density errors near 1 % (Mach 0.1)
+// at half the steps of the default.
+constexpr int kFinePpc = 9;
+constexpr double kFlatSoundSpeed = 17;  // [m/s]
+
+FlatResult flat_run(Context& cx, double dx, const std::string& scheme, FlatWave how, int ppc = 4) {
   const double d = 0.2, H = 0.1;
   FlatResult fr;
   fr.dx = dx;
   fr.how = how;
+  fr.ppc = ppc;
   const std::string theory = how == FlatWave::piston ? cx.opt.paddle : "exact";
   std::vector<std::pair<std::string, std::string>> sets = {
       {"dx", num(dx, 6)}, {"scheme", scheme}, {"theory", theory}};
+  if (ppc != 4) {
+    sets.push_back({"ppc", std::to_string(ppc)});
+    sets.push_back({"sound_speed", num(kFlatSoundSpeed)});
+  }
   std::string tag;
   if (how == FlatWave::piston) {
     fr.label = cx.opt.paddle + " piston";
@@ -173,6 +188,11 @@ FlatResult flat_run(Context& cx, double dx, const std::string& scheme, FlatWave 
     fr.label = "exact wave placed in the water";
     tag = "placed_exact";
     sets.push_back({"incident", "wave"});
+  }
+  if (ppc != 4) {
+    fr.label +=
+        ", " + std::to_string(ppc) + " points per cell, Cs " + num(kFlatSoundSpeed) + " m/s";
+    tag += "_ppc" + std::to_string(ppc);
   }
   char name[96];
   std::snprintf(name, sizeof name, "flat_%s_%s_dx%g", scheme.c_str(), tag.c_str(), dx);
@@ -285,15 +305,19 @@ void case_flat(Context& cx) {
   cx.md +=
       "Three ways to make the wave. The **piston** as the paper drives it (theory \"" +
       cx.opt.paddle +
-      "\"). A piston moving with the wave's depth-mean velocity displaces the wave's volume, but "
-      "its uniform velocity cannot match the wave's, faster at the surface than at the bed: the "
-      "pulse settles into a lower wave and a trailing tail (about 7 eps % of H with the exact "
-      "paddle: -2 % at H/d = 0.3, -3.4 % at 0.5, whatever the contact constants). The **exact "
-      "wave placed in the water** at t = 0 (flat_flume.lua incident = wave) shows the flume's "
-      "propagation alone. The **exact piston calibrated at G1** (calibrate = 2.5) is driven for "
-      "the height that makes H at 2.5 m, found by short runs of the paddle alone before the "
-      "run, as a laboratory flume is calibrated; the criteria judge it (at G1 it holds by "
-      "construction, to the calibration's 0.25 % and the gauge's jitter; G2-G4 test it).\n\n";
+      "\"), with the paper's 4 points per cell (2 x 2). A piston moving with the wave's "
+      "depth-mean velocity displaces the wave's volume, but its uniform velocity cannot match "
+      "the wave's, faster at the surface than at the bed: the pulse settles into a lower wave "
+      "and a trailing tail. The **exact wave placed in the water** at t = 0 (flat_flume.lua "
+      "incident = wave) shows the flume's propagation alone: with 4 points per cell it loses "
+      "about 0.35 % of H per metre at dx = 0.02 and 0.01 m alike, whatever the FLIP share, the "
+      "time step or the sound speed; with 9 (3 x 3) it keeps its height (+0.01 % per m, dx = "
+      "0.02 m, 2-14 m). The **exact piston calibrated at G1** (calibrate = 2.5) with 9 points per "
+      "cell is driven for the height that makes H at 2.5 m, found by short runs of the paddle "
+      "alone before the run, as a laboratory flume is calibrated; the criteria judge it (at G1 "
+      "it holds by construction, to the calibration's 0.25 % and the gauge's jitter; G2-G4 "
+      "test it). It runs with Cs = 17 m/s, ten times the crest's celerity, the fastest water in "
+      "this flume (the default, ten times a dry-bed front 2 sqrt(g h), doubles the steps).\n\n";
   std::vector<double> dxs =
       cx.opt.quick ? std::vector<double>{0.02} : std::vector<double>{0.02, 0.01};
   if (cx.opt.fine) dxs.push_back(0.005);
@@ -301,7 +325,7 @@ void case_flat(Context& cx) {
   for (double dx : dxs) res.push_back(flat_run(cx, dx, "paper", FlatWave::piston));
   const double dx_ref = dxs.size() > 1 ? 0.01 : dxs.front();
   res.push_back(flat_run(cx, dx_ref, "paper", FlatWave::placed));
-  res.push_back(flat_run(cx, dx_ref, "paper", FlatWave::calibrated));
+  res.push_back(flat_run(cx, dx_ref, "paper", FlatWave::calibrated, kFinePpc));
   std::vector<std::vector<std::string>> rows;
   json::Array js;
   for (const FlatResult& r : res) {
@@ -311,6 +335,7 @@ void case_flat(Context& cx) {
                     num(r.arrival_err, 3), num(r.rmse_eta, 3), pct(r.dev_eta), num(r.rmse_u, 3),
                     num(r.rmse_w, 3), num(100 * r.decay / H, 3), cost_text(r.run)});
     js.push_back(json::Object{{"dx", r.dx},
+                              {"points_per_cell", r.ppc},
                               {"wave", r.label},
                               {"crest_m",
                                [&] {
@@ -414,18 +439,21 @@ std::vector<WallRun> wave_runs;  // the exact wave placed in the water, for runu
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// One run of runup_wall.lua: the piston with the paddle of the options, or (wave = true) the
-// exact wave placed in the water in front of the wall.
+// One run of runup_wall.lua: the piston with the paddle of the options (the paper's 4 points
+// per cell), or (wave = true) the exact wave placed in the water in front of the wall, with
+// kFinePpc points per cell, which keep its height as it runs in (see flat_run).
 WallRun wall_run(Context& cx, double eps, double dx, bool wave = false) {
   WallRun w;
   w.eps = eps;
-  char name[64];
+  char name[80];
   const std::string theory = wave ? "exact" : cx.opt.paddle;
-  std::snprintf(name, sizeof name, "runup_%s_%s_eps%g_dx%g", wave ? "wave" : "piston",
-                theory.c_str(), eps, dx);
+  const int ppc = wave ? kFinePpc : 4;
+  std::snprintf(name, sizeof name, "runup_%s_%s_eps%g_dx%g_ppc%d", wave ? "wave" : "piston",
+                theory.c_str(), eps, dx, ppc);
   w.run = run_scene(cx, "runup_wall.lua",
                     {{"eps", num(eps)},
                      {"dx", num(dx)},
+                     {"ppc", std::to_string(ppc)},
                      {"incident", wave ? "wave" : "piston"},
                      {"theory", theory}},
                     name);
@@ -477,10 +505,10 @@ void case_runup(Context& cx) {
       "wave, 2.5 m or more): the wave the theory and the experiments' measured H refer to, so "
       "the criteria judge it. **piston**: the paper's 2.5 m flume with the paddle (theory \"" +
       cx.opt.paddle +
-      "\"). A piston moving with the wave's depth-mean velocity makes a crest lower than H, by "
-      "about 7 eps % (flume validate flat; the same flume keeps a wave placed in it to 0.5 % over "
-      "its first 5 m), "
-      "so its run-up is low by about twice that.\n\n";
+      "\", the paper's 4 points per cell). A piston moving with the wave's depth-mean velocity "
+      "makes a crest lower than H (flume validate flat), so its run-up is low by about twice "
+      "that. The wave runs in with 9 points per cell: with 4 a wave loses about 0.35 % of its "
+      "height per metre (flume validate flat), and at H/d = 0.1 R/d is 4 % low.\n\n";
   const Table ex = read_csv(cx.refs / "chan_street_1970_wall_runup_experiments.csv");
   const Table sp = read_csv(cx.refs / "chan_street_1970_wall_runup_summac_points.csv");
   const Table sc = read_csv(cx.refs / "chan_street_1970_wall_runup_summac_curve.csv");
