@@ -12,12 +12,13 @@ local s      = param("s", 1 / 15)       -- slope gradient (rise over run)
 local B      = param("B", 2.0)          -- flat length between the paddle and the toe [m]
 local crest  = param("crest", 0.25)     -- crest of the slope (foot of the seawall) above the bed [m]
 local dx     = param("dx", 0.01)        -- cell size [m]
+local ppc    = param("ppc", 4)          -- points per cell: the paper's 4 lose 0.35 % of H per m, 9 keep it
 local scheme = param("scheme", "paper")
 local frames = param("frames", false)
 
 local x_top = B + crest / s             -- where the slope reaches its crest [m]
 local L = x_top + 0.10                  -- the seawall stands 0.1 m behind the crest
-flume  { length = L, height = crest + 0.4, dx = dx, ppc = 4 }
+flume  { length = L, height = crest + 0.4, dx = dx, ppc = ppc }
 water  { depth = d }
 piston { x = 0, wave = solitary { height = eps * d, depth = d } }
 slope  { x0 = B, gradient = s, x1 = x_top, name = "slope" }
@@ -29,5 +30,6 @@ local x_shore = B + d / s
 control_volume { box = { x_shore - 2 * dx, 0, x_shore, crest + 0.3 }, name = "CV" }
 force  { body = "seawall" }
 runup  { body = "seawall" }
-output { until_t = (B + crest / s) / math.sqrt(9.81 * d) + 4.0, every = 0.01, frames = frames }
+local until_t = param("until_t", (B + crest / s) / math.sqrt(9.81 * d) + 4.0) -- [s]
+output { until_t = until_t, every = 0.01, frames = frames }
 solver { scheme = scheme }

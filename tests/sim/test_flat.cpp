@@ -22,14 +22,17 @@ struct Crests {
   double c;       // [m/s] crest speed between them
 };
 
-Crests run_flat(const std::string& theory, const std::string& incident = "piston") {
+Crests run_flat(const std::string& theory, const std::string& incident = "piston",
+                const std::string& ppc = "4", const std::string& sound_speed = "0") {
   const double d = 0.2, dx = 0.02;
   SceneDesc desc = scene::load_scene(std::string(FLUME_SOURCE_DIR) + "/scenes/flat_flume.lua",
                                      {{"dx", "0.02"},
                                       {"length", "7"},
                                       {"until_t", "4.5"},
                                       {"theory", theory},
-                                      {"incident", incident}});
+                                      {"incident", incident},
+                                      {"ppc", ppc},
+                                      {"sound_speed", sound_speed}});
   const Model m = compile(desc);
   State<double> s = make_state<double>(m);
   Solver<double> solver(m, s);
@@ -87,6 +90,25 @@ TEST_CASE("flat flume (coarse): crest height and celerity of the generated wave"
     CHECK(std::abs(r.eta[1] - H) / H < 0.04);
     CHECK(std::abs(r.c - c) / c < 0.01);
   }
+}
+
+TEST_CASE("flat flume (coarse): 9 points per cell keep the placed wave's height") {
+  // With 2 x 2 points per cell a wave loses about 0.35 % of H per metre, at dx = 0.02 and
+  // 0.01 m alike; with 3 x 3 it keeps its height (flume validate flat). Cs = 17 m/s is ten
+  // times the crest's celerity, as validate's judged run.
+  const double H = 0.1;
+  const Crests r4 = run_flat("exact", "wave", "4", "17");
+  const Crests r9 = run_flat("exact", "wave", "9", "17");
+  const double c = wave::ExactSolitaryWave(H, 0.2).celerity();
+  MESSAGE("change from 2.5 to 5 m: " << 100 * (r4.eta[1] - r4.eta[0]) / H << " % H (4 points), "
+                                     << 100 * (r9.eta[1] - r9.eta[0]) / H << " % H (9 points)");
+  // measured: -0.84 % H with 4 points, +0.55 % H with 9 (the largest sample of one gauge,
+  // which jitters by up to 1 % of H here); crests 0.1003 and 0.1008 m with 9
+  CHECK((r9.eta[1] - r9.eta[0]) / H > -0.005);
+  CHECK(r9.eta[1] - r9.eta[0] > r4.eta[1] - r4.eta[0]);
+  CHECK(std::abs(r9.eta[0] - H) / H < 0.02);
+  CHECK(std::abs(r9.eta[1] - H) / H < 0.02);
+  CHECK(std::abs(r9.c - c) / c < 0.01);
 }
 
 TEST_CASE("a wave placed in the water starts with the theory's volume and momentum") {
