@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"goring", "kdv", "third", "exact"}));
   val_cmd->add_flag("--fine", validate.fine,
                     "add the finest resolution (flat flume and run-up sweep at dx = 0.005: about "
-                    "an hour and a half)");
+                    "three hours)");
   val_cmd->add_option("--out", validate.out, "report folder (default out/validate)");
   val_cmd->add_option("--threads", validate.threads, "OpenMP threads")->check(CLI::Range(1, 1024));
   val_cmd->add_option("--scenes", validate.scenes,

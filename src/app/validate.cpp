@@ -470,8 +470,9 @@ void ensure_sweep(Context& cx, std::vector<WallRun>& runs, bool wave) {
   for (double eps : kSweep) runs.push_back(wall_run(cx, eps, dx, wave));
 }
 
-// With --fine: the incident-wave sweep again at dx = 0.005 m (4-10 minutes a run on 2 cores),
-// against Su & Mirie; a convergence check, not a criterion of its own.
+// With --fine: the incident-wave sweep again at dx = 0.005 m against Su & Mirie (9 points per
+// cell: 10-25 minutes a run on 2 cores, estimated from 4-10 with 4); a convergence check, not a
+// criterion of its own.
 void runup_fine(Context& cx) {
   const double dx = 0.005;
   cx.md += "\nThe incident-wave sweep at dx = " + num(dx) + " m (--fine):\n\n";
