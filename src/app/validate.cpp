@@ -150,6 +150,9 @@ struct FlatResult {
   std::vector<double> gx, crest_eta, crest_t;
   double celerity_err = kNaN, arrival_err = kNaN, rmse_eta = kNaN, dev_eta = kNaN;
   double rmse_u = kNaN, rmse_w = kNaN, decay = kNaN, max_height_err = kNaN, max_speed_err = kNaN;
+  // [m/s] the same against the exact (Euler) wave's flow: at H/d = 0.5 the third-order series'
+  // u falls with height under the crest, the exact wave's rises
+  double rmse_u_exact = kNaN, rmse_w_exact = kNaN;
 };
 
 constexpr double kCalibrateAt = 2.5;  // [m] G1
@@ -267,7 +270,8 @@ FlatResult flat_run(Context& cx, double dx, const std::string& scheme, FlatWave 
     const Table p = read_csv(fr.run.dir / "probes.csv");
     const double c_sim = (fr.gx[1] - fr.gx[0]) / (fr.crest_t[1] - fr.crest_t[0]);
     const double xc = fr.gx[0] + c_sim * (3.0 - fr.crest_t[0]);
-    std::vector<double> su, tu, sw_, tw;
+    const wave::ExactSolitaryWave ex(H, d);
+    std::vector<double> su, tu, sw_, tw, eu, ew, tue, twe;
     for (std::size_t r = 0; r < p.rows(); ++r) {
       if (std::abs(p["t"][r] - 3.0) > 1e-6) continue;
       const std::string& probe = p.text[std::size_t(p.col("probe"))][r];
@@ -280,9 +284,15 @@ FlatResult flat_run(Context& cx, double dx, const std::string& scheme, FlatWave 
       const Vec2 v = sw.velocity(xi, z, wave::Order::third);
       su.push_back(p["u"][r]), tu.push_back(v.x());
       sw_.push_back(p["w"][r]), tw.push_back(v.y());
+      if (z > d + ex.eta(xi) - 0.01) continue;
+      const Vec2 ve = ex.velocity(xi, z);
+      eu.push_back(p["u"][r]), tue.push_back(ve.x());
+      ew.push_back(p["w"][r]), twe.push_back(ve.y());
     }
     fr.rmse_u = rmse(su, tu);
     fr.rmse_w = rmse(sw_, tw);
+    fr.rmse_u_exact = rmse(eu, tue);
+    fr.rmse_w_exact = rmse(ew, twe);
   }
   return fr;
 }
@@ -299,9 +309,11 @@ void case_flat(Context& cx) {
       "V1-V5 0.25 m apart around the crest at t = 3 s. Reference: third-order theory "
       "(Grimshaw 1971; celerity Fenton 1972), aligned at each gauge's crest; crest height and "
       "time from a parabola through the top tenth of each gauge's series. RMSE of eta/d over "
-      "the wave (eta > 1 % of H); percent deviation (Eq. 32) where eta > 20 % of H. Paper (Ren "
-      "et al., dx = 0.01 m): RMSE 0.0053-0.0117, deviation 0.52-1.33 %; velocity RMSE "
-      "1.4e-3 to 4.3e-3.\n\n";
+      "the wave (eta > 1 % of H); percent deviation (Eq. 32) where eta > 20 % of H. Velocities "
+      "at t = 3 s against third order, and against the exact (Euler) wave's flow: at H/d = 0.5 "
+      "the third-order u falls with height under the crest, the exact one rises, as the "
+      "flume's does. Paper (Ren et al., dx = 0.01 m): RMSE 0.0053-0.0117, deviation "
+      "0.52-1.33 %; velocity RMSE 1.4e-3 to 4.3e-3.\n\n";
   cx.md +=
       "Three ways to make the wave. The **piston** as the paper drives it (theory \"" +
       cx.opt.paddle +
@@ -333,7 +345,8 @@ void case_flat(Context& cx) {
     for (double e : r.crest_eta) crests += (crests.empty() ? "" : ", ") + num(e, 4);
     rows.push_back({r.label, num(r.dx), crests, pct(r.max_height_err), pct(r.max_speed_err),
                     num(r.arrival_err, 3), num(r.rmse_eta, 3), pct(r.dev_eta), num(r.rmse_u, 3),
-                    num(r.rmse_w, 3), num(100 * r.decay / H, 3), cost_text(r.run)});
+                    num(r.rmse_w, 3), num(r.rmse_u_exact, 3), num(r.rmse_w_exact, 3),
+                    num(100 * r.decay / H, 3), cost_text(r.run)});
     js.push_back(json::Object{{"dx", r.dx},
                               {"points_per_cell", r.ppc},
                               {"wave", r.label},
@@ -350,6 +363,8 @@ void case_flat(Context& cx) {
                               {"deviation_pct", r.dev_eta},
                               {"rmse_u", r.rmse_u},
                               {"rmse_w", r.rmse_w},
+                              {"rmse_u_exact", r.rmse_u_exact},
+                              {"rmse_w_exact", r.rmse_w_exact},
                               {"decay_per_m", r.decay},
                               {"wall_s", r.run.wall_s},
                               {"ok", r.run.ok}});
@@ -357,7 +372,8 @@ void case_flat(Context& cx) {
   cx.md +=
       md_table({"wave", "dx [m]", "crest at G1-G4 [m]", "worst crest height error",
                 "worst crest speed error (vs third order)", "worst arrival error [s]", "RMSE eta/d",
-                "deviation", "RMSE u [m/s]", "RMSE w [m/s]", "height change [%H per m]", "cost"},
+                "deviation", "RMSE u [m/s]", "RMSE w [m/s]", "RMSE u vs exact [m/s]",
+                "RMSE w vs exact [m/s]", "height change [%H per m]", "cost"},
                rows);
   cx.md += "\n";
   cx.results.emplace_back("flat", json::Value(js));
