@@ -5,9 +5,9 @@
 // 1978), displaces the wave's exact volume, but its uniform velocity cannot match the wave's
 // velocity profile, which is faster at the surface than at the bed: the near field at the paddle
 // releases part of the volume late, and the pulse settles into a lower solitary wave and a
-// trailing tail. flume measures the loss at about 7 eps % of H for the exact flux paddle (H/d =
-// 0.3: -2 %, 0.5: -3.4 % at dx = 0.01 m; the same flume keeps an exact wave placed in the water
-// to 0.5 % over its first 5 m), independent of the contact constants. A wave flume in the
+// trailing tail. flume measures the exact flux paddle's crest 2.5 m out at H/d = 0.5, dx = 0.01
+// m, 1.2 % low with 9 points per cell and 3.8 % low with the paper's 4 (which also lose the
+// wave 0.3-0.7 % of H per metre on its way), independent of the contact constants. A wave flume in the
 // laboratory is calibrated the same way: the stroke is adjusted until the gauge reads the target.
 //
 // piston{ calibrate = x } asks for it: before the run, flume runs the paddle alone in a flume

@@ -285,9 +285,13 @@ FlatResult flat_run(Context& cx, double dx, const std::string& scheme, FlatWave 
       su.push_back(p["u"][r]), tu.push_back(v.x());
       sw_.push_back(p["w"][r]), tw.push_back(v.y());
       if (z > d + ex.eta(xi) - 0.01) continue;
-      const Vec2 ve = ex.velocity(xi, z);
-      eu.push_back(p["u"][r]), tue.push_back(ve.x());
-      ew.push_back(p["w"][r]), twe.push_back(ve.y());
+      try {
+        const Vec2 ve = ex.velocity(xi, z);
+        eu.push_back(p["u"][r]), tue.push_back(ve.x());
+        ew.push_back(p["w"][r]), twe.push_back(ve.y());
+      } catch (const NumericalError& e) {
+        log_warn(std::string("flat: exact flow not found at a probe: ") + e.what());
+      }
     }
     fr.rmse_u = rmse(su, tu);
     fr.rmse_w = rmse(sw_, tw);
@@ -322,7 +326,7 @@ void case_flat(Context& cx) {
       "the wave's, faster at the surface than at the bed: the pulse settles into a lower wave "
       "and a trailing tail. The **exact wave placed in the water** at t = 0 (flat_flume.lua "
       "incident = wave) shows the flume's propagation alone: with 4 points per cell it loses "
-      "about 0.35 % of H per metre at dx = 0.02 and 0.01 m alike, whatever the FLIP share, the "
+      "0.3-0.7 % of H per metre at dx = 0.02 and 0.01 m, whatever the FLIP share, the "
       "time step or the sound speed; with 9 (3 x 3) it keeps its height (+0.01 % per m, dx = "
       "0.02 m, 2-14 m). The **exact piston calibrated at G1** (calibrate = 2.5) with 9 points per "
       "cell is driven for the height that makes H at 2.5 m, found by short runs of the paddle "
@@ -524,7 +528,7 @@ void case_runup(Context& cx) {
       cx.opt.paddle +
       "\", the paper's 4 points per cell). A piston moving with the wave's depth-mean velocity "
       "makes a crest lower than H (flume validate flat), so its run-up is low by about twice "
-      "that. The wave runs in with 9 points per cell: with 4 a wave loses about 0.35 % of its "
+      "that. The wave runs in with 9 points per cell: with 4 a wave loses 0.3-0.7 % of its "
       "height per metre (flume validate flat), and at H/d = 0.1 R/d is 4 % low.\n\n";
   const Table ex = read_csv(cx.refs / "chan_street_1970_wall_runup_experiments.csv");
   const Table sp = read_csv(cx.refs / "chan_street_1970_wall_runup_summac_points.csv");
@@ -546,17 +550,20 @@ void case_runup(Context& cx) {
     rows.push_back({num(w.eps), num(w.R), pct(dsm), cost_text(w.run), num(p.R), pct(dp),
                     cost_text(p.run), num(th), num(summac, 3)});
     js.push_back(json::Object{{"eps", w.eps},
+                              {"points_per_cell", kFinePpc},
                               {"R_over_d", w.R},
                               {"su_mirie", th},
                               {"dev_su_mirie_pct", dsm},
                               {"wall_s", w.run.wall_s},
+                              {"piston_points_per_cell", 4},
                               {"piston_R_over_d", p.R},
                               {"piston_dev_su_mirie_pct", dp},
                               {"piston_wall_s", p.run.wall_s}});
   }
-  cx.md += md_table({"H/d", "R/d wave", "deviation", "cost", "R/d piston", "deviation", "cost",
-                     "Su & Mirie", "SUMMAC"},
-                    rows);
+  cx.md +=
+      md_table({"H/d", "R/d wave (" + std::to_string(kFinePpc) + " points per cell)", "deviation",
+                "cost", "R/d piston", "deviation", "cost", "Su & Mirie", "SUMMAC"},
+               rows);
   cx.md += "\nRMSE of R/d against Su & Mirie (wave): " + num(rmse(sim, sm), 3) + "\n\n";
 
   // Chan & Street's experiments, point by point: the flume's curve (monotone cubic through the

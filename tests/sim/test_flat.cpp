@@ -93,8 +93,8 @@ TEST_CASE("flat flume (coarse): crest height and celerity of the generated wave"
 }
 
 TEST_CASE("flat flume (coarse): 9 points per cell keep the placed wave's height") {
-  // With 2 x 2 points per cell a wave loses about 0.35 % of H per metre, at dx = 0.02 and
-  // 0.01 m alike; with 3 x 3 it keeps its height (flume validate flat). Cs = 17 m/s is ten
+  // With 2 x 2 points per cell a wave loses 0.3-0.7 % of H per metre, at dx = 0.02 and
+  // 0.01 m; with 3 x 3 it keeps its height (flume validate flat). Cs = 17 m/s is ten
   // times the crest's celerity, as validate's judged run.
   const double H = 0.1;
   const Crests r4 = run_flat("exact", "wave", "4", "17");
@@ -108,7 +108,7 @@ TEST_CASE("flat flume (coarse): 9 points per cell keep the placed wave's height"
   CHECK(r9.eta[1] - r9.eta[0] > r4.eta[1] - r4.eta[0]);
   CHECK(std::abs(r9.eta[0] - H) / H < 0.02);
   CHECK(std::abs(r9.eta[1] - H) / H < 0.02);
-  CHECK(std::abs(r9.c - c) / c < 0.01);
+  CHECK(std::abs(r9.c - c) / c < 0.015);  // crest times from samples 0.01 s apart
 }
 
 TEST_CASE("a wave placed in the water starts with the theory's volume and momentum") {
