@@ -7,7 +7,8 @@
 local d      = param("d", 0.2)          -- still water depth [m]
 local H      = param("H", 0.1)          -- wave height [m]
 local dx     = param("dx", 0.01)        -- cell size [m]
-local ppc    = param("ppc", 4)          -- points per cell: with the paper's 4 a wave loses 0.3-0.7 % of H per m
+-- points per cell: with the paper's 4 a wave loses 0.3-0.7 % of H per m, with 9 a placed one none
+local ppc    = param("ppc", 4)
 local length = param("length", 15.0)    -- flume length [m]
 local until_t = param("until_t", 8.0)   -- [s]
 local scheme = param("scheme", "paper")

@@ -9,7 +9,8 @@
 local d      = param("d", 0.2)          -- still water depth [m]
 local eps    = param("eps", 0.3)        -- H/d [-]
 local dx     = param("dx", 0.01)        -- cell size [m] (the paper's resolution)
-local ppc    = param("ppc", 4)          -- points per cell: with the paper's 4 a wave loses 0.3-0.7 % of H per m
+-- points per cell: with the paper's 4 a wave loses 0.3-0.7 % of H per m, with 9 a placed one none
+local ppc    = param("ppc", 4)
 local scheme = param("scheme", "paper") -- paper or apic
 local incident = param("incident", "piston") -- piston or wave
 -- piston: goring (the paper's), kdv, third or exact; wave in the water: exact or third

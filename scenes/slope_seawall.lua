@@ -12,7 +12,8 @@ local s      = param("s", 1 / 15)       -- slope gradient (rise over run)
 local B      = param("B", 2.0)          -- flat length between the paddle and the toe [m]
 local crest  = param("crest", 0.25)     -- crest of the slope (foot of the seawall) above the bed [m]
 local dx     = param("dx", 0.01)        -- cell size [m]
-local ppc    = param("ppc", 4)          -- points per cell: with the paper's 4 a wave loses 0.3-0.7 % of H per m
+-- points per cell: with the paper's 4 a wave loses 0.3-0.7 % of H per m, with 9 a placed one none
+local ppc    = param("ppc", 4)
 local scheme = param("scheme", "paper")
 local frames = param("frames", false)
 

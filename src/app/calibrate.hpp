@@ -7,8 +7,9 @@
 // releases part of the volume late, and the pulse settles into a lower solitary wave and a
 // trailing tail. flume measures the exact flux paddle's crest 2.5 m out at H/d = 0.5, dx = 0.01
 // m, 1.2 % low with 9 points per cell and 3.8 % low with the paper's 4 (which also lose the
-// wave 0.3-0.7 % of H per metre on its way), independent of the contact constants. A wave flume in the
-// laboratory is calibrated the same way: the stroke is adjusted until the gauge reads the target.
+// wave 0.3-0.7 % of H per metre on its way), independent of the contact constants. A wave
+// flume in the laboratory is calibrated the same way: the stroke is adjusted until the gauge
+// reads the target.
 //
 // piston{ calibrate = x } asks for it: before the run, flume runs the paddle alone in a flume
 // of the scene's depth, resolution and solver (in double precision), long enough for the crest

@@ -175,10 +175,6 @@ FlatResult flat_run(Context& cx, double dx, const std::string& scheme, FlatWave 
   const std::string theory = how == FlatWave::piston ? cx.opt.paddle : "exact";
   std::vector<std::pair<std::string, std::string>> sets = {
       {"dx", num(dx, 6)}, {"scheme", scheme}, {"theory", theory}};
-  if (ppc != 4) {
-    sets.push_back({"ppc", std::to_string(ppc)});
-    sets.push_back({"sound_speed", num(kFlatSoundSpeed)});
-  }
   std::string tag;
   if (how == FlatWave::piston) {
     fr.label = cx.opt.paddle + " piston";
@@ -193,6 +189,8 @@ FlatResult flat_run(Context& cx, double dx, const std::string& scheme, FlatWave 
     sets.push_back({"incident", "wave"});
   }
   if (ppc != 4) {
+    sets.push_back({"ppc", std::to_string(ppc)});
+    sets.push_back({"sound_speed", num(kFlatSoundSpeed)});
     fr.label +=
         ", " + std::to_string(ppc) + " points per cell, Cs " + num(kFlatSoundSpeed) + " m/s";
     tag += "_ppc" + std::to_string(ppc);

@@ -101,14 +101,15 @@ TEST_CASE("flat flume (coarse): 9 points per cell keep the placed wave's height"
   const Crests r9 = run_flat("exact", "wave", "9", "17");
   const double c = wave::ExactSolitaryWave(H, 0.2).celerity();
   MESSAGE("change from 2.5 to 5 m: " << 100 * (r4.eta[1] - r4.eta[0]) / H << " % H (4 points), "
-                                     << 100 * (r9.eta[1] - r9.eta[0]) / H << " % H (9 points)");
+                                     << 100 * (r9.eta[1] - r9.eta[0]) / H << " % H (9 points); "
+                                     << "celerity " << 100 * (r9.c - c) / c << " % (9 points)");
   // measured: -0.84 % H with 4 points, +0.55 % H with 9 (the largest sample of one gauge,
   // which jitters by up to 1 % of H here); crests 0.1003 and 0.1008 m with 9
   CHECK((r9.eta[1] - r9.eta[0]) / H > -0.005);
   CHECK(r9.eta[1] - r9.eta[0] > r4.eta[1] - r4.eta[0]);
   CHECK(std::abs(r9.eta[0] - H) / H < 0.02);
   CHECK(std::abs(r9.eta[1] - H) / H < 0.02);
-  CHECK(std::abs(r9.c - c) / c < 0.015);  // crest times from samples 0.01 s apart
+  CHECK(std::abs(r9.c - c) / c < 0.01);  // measured -0.13 % (crest times 0.01 s apart)
 }
 
 TEST_CASE("a wave placed in the water starts with the theory's volume and momentum") {
