@@ -44,6 +44,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kRho = 1000;  // [kg/m^3] the scenes' water
 
 // One run of a scene and what it cost.
@@ -426,6 +427,37 @@ double su_mirie(double e) {
   return 2 * e + 0.5 * e * e + 0.75 * e * e * e;
 }  // Su & Mirie (1980)
 
+// The closest any run-up curve within 3 % of Su & Mirie over H/d = 0.1-0.5 (the first run-up
+// criterion) comes to experiments (eps_i, r_i), if it departs from the theory smoothly:
+// R = SM(eps) (1 + delta(eps)), delta a quadratic through its values at H/d = 0.1, 0.3 and 0.5,
+// each searched over -3..3 % in 0.2 % steps, kept where |delta| <= 3 % all over 0.1-0.5.
+// Returns the least RMS percent deviation and delta at 0.1, 0.3, 0.5 [-].
+std::array<double, 4> su_mirie_band_bound(const std::vector<double>& eps,
+                                          const std::vector<double>& r) {
+  std::array<double, 4> best{kInf, kNaN, kNaN, kNaN};
+  auto delta = [](double a, double b, double c, double e) {  // Lagrange through 0.1, 0.3, 0.5
+    return a * (e - 0.3) * (e - 0.5) / 0.08 - b * (e - 0.1) * (e - 0.5) / 0.04 +
+           c * (e - 0.1) * (e - 0.3) / 0.08;
+  };
+  for (int ia = -15; ia <= 15; ++ia)
+    for (int ib = -15; ib <= 15; ++ib)
+      for (int ic = -15; ic <= 15; ++ic) {
+        const double a = 0.002 * ia, b = 0.002 * ib, c = 0.002 * ic;
+        bool inside = true;
+        for (int k = 0; k <= 40 && inside; ++k)
+          inside = std::abs(delta(a, b, c, 0.1 + 0.01 * k)) <= 0.03 + 1e-12;
+        if (!inside) continue;
+        double ms = 0;
+        for (std::size_t i = 0; i < eps.size(); ++i) {
+          const double dev = 100 * (su_mirie(eps[i]) * (1 + delta(a, b, c, eps[i])) - r[i]) / r[i];
+          ms += dev * dev;
+        }
+        const double rms = std::sqrt(ms / double(eps.size()));
+        if (rms < best[0]) best = {rms, a, b, c};
+      }
+  return best;
+}
+
 // Monotone cubic interpolation (Fritsch & Carlson 1980) of y(x), x increasing, at xq inside
 // [x0, xn]: the flume's run-up curve read at the experiments' H/d.
 double monotone_cubic(const std::vector<double>& x, const std::vector<double>& y, double xq) {
@@ -455,7 +487,6 @@ double monotone_cubic(const std::vector<double>& x, const std::vector<double>& y
 std::vector<WallRun> wall_runs;  // the piston's, shared by runup and impact
 std::vector<WallRun> wave_runs;  // the exact wave placed in the water, for runup
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // One run of runup_wall.lua: the piston with the paddle of the options (the paper's 4 points
 // per cell), or (wave = true) the exact wave placed in the water in front of the wall, with
@@ -594,6 +625,11 @@ void case_runup(Context& cx) {
     return std::array<double, 3>{mean / n, std::sqrt(ms / n), worst};
   };
   const auto sf = stats(dev_fl), st = stats(dev_th), sp_ = stats(dev_p);
+  std::vector<double> ex_eps, ex_r;
+  for (std::size_t i = 0; i < ex.rows(); ++i)
+    if (ex["H_over_d"][i] <= 0.6 + 1e-9)
+      ex_eps.push_back(ex["H_over_d"][i]), ex_r.push_back(ex["R_over_d"][i]);
+  const auto band = su_mirie_band_bound(ex_eps, ex_r);
   cx.md += "Against the Chan & Street (1970) experiments up to H/d = 0.6:\n\n";
   cx.md +=
       md_table({"H/d", "R/d exp.", "R/d flume", "deviation", "Su & Mirie", "deviation"}, erows);
@@ -602,12 +638,22 @@ void case_runup(Context& cx) {
            " experiments (exact wave); Su & Mirie's theory: RMS " + pct(st[1]) + ", mean " +
            pct(st[0]) + ", worst " + pct(st[2]) + "; the piston sweep: RMS " + pct(sp_[1]) +
            ", mean " + pct(sp_[0]) + "\n\n";
+  cx.md +=
+      "Su & Mirie times (1 + delta(H/d)), delta any quadratic within +-3 % over H/d = "
+      "0.1-0.5 (the Su & Mirie criterion's band), comes no closer to these experiments than "
+      "RMS " +
+      pct(band[0]) + " (delta " + pct(100 * band[1]) + ", " + pct(100 * band[2]) + ", " +
+      pct(100 * band[3]) +
+      " at H/d = 0.1, 0.3, 0.5): a run-up curve that meets the Su & Mirie criterion and "
+      "departs from the theory smoothly cannot meet the 5 % one. Only a curve that follows "
+      "the experiments' scatter point by point gets nearer.\n\n";
   cx.results.emplace_back("runup_chan_street",
                           json::Value(json::Object{{"points", json::Value(ejs)},
                                                    {"rms_dev_pct", sf[1]},
                                                    {"mean_dev_pct", sf[0]},
                                                    {"worst_dev_pct", sf[2]},
                                                    {"su_mirie_rms_dev_pct", st[1]},
+                                                   {"su_mirie_band_best_rms_dev_pct", band[0]},
                                                    {"piston_rms_dev_pct", sp_[1]}}));
   cx.results.emplace_back("runup", json::Value(js));
   Figure f;
@@ -766,36 +812,52 @@ void case_impact(Context& cx) {
 
 // Ren et al. Figs. 21-23: the first Froude peak in the control volume at t sqrt(g/h) = 13.5, as
 // read off the figures, and the share of it we accept (the figures' reading error, our 0.01 s
-// output interval and the toe crossing's own error together) [-].
+// output interval and the reference crossing's own error together) [-].
 constexpr double kSlopeFirstPeakPaper = 13.5;
 constexpr double kSlopeFirstPeakTol = 0.10;
+// The layouts: still water meets every slope 5 m from the paddle, 2 m of flat in front of the
+// gentlest (1/15), whose toe is the time origin's gauge [m].
+constexpr double kSlopeShore = 5.0;
+constexpr double kSlopeRef = 2.0;
+// A dry spell this long ends the control volume's first swash cycle [s]: shorter ones are the
+// draining film flickering between a few points and none.
+constexpr double kSlopeDrySpell = 0.1;
 
 void case_slope(Context& cx) {
   const double d = 0.2;
   const double dx = cx.opt.quick ? 0.02 : 0.01;
   const double tol = kSlopeFirstPeakTol * kSlopeFirstPeakPaper;
+  // the control volume holds water when its depth is at least half a cell [m]: a thinner film
+  // is a few points whose mean speed is no resolved flow
+  const double wet_depth = 0.5 * dx;
+  const double scale = std::sqrt(kGravity / d);  // tau per second [1/s]
   cx.md += "## Slopes in front of a seawall (dx = " + num(dx) + " m)\n\n";
   cx.md +=
-      "H/d = 0.3 over a 2 m flat bed, then slopes 1/10, 1/12, 1/15 up to a crest 0.25 m above "
-      "the bed where the seawall stands. Froude number Fr = V / sqrt(g d) in a control volume "
-      "two cells wide where still water meets the slope (d the still depth over the flat bed). "
+      "H/d = 0.3, slopes 1/10, 1/12, 1/15 up to a crest 0.25 m above the bed where the seawall "
+      "stands. The slopes share the shore: still water meets each " +
+      num(kSlopeShore) + " m from the paddle, so the flat in front is B = " + num(kSlopeShore) +
+      " m - d/s long (2, 2.6 and 3 m) and the three flumes are the same up to x = " +
+      num(kSlopeRef) +
+      " m, the gentlest slope's toe. Froude number Fr = V / sqrt(g d) in a control volume two "
+      "cells wide where still water meets the slope (d the still depth over the flat bed). "
       "Paper (Ren et al. Figs. 21-23): two Froude peaks, the first near t sqrt(g/h) = " +
       num(kSlopeFirstPeakPaper) +
       ".\n\n"
-      "Time origin: t_toe, when the incident crest passes the toe (gauge G2 at x = B: its "
-      "largest elevation before the control volume first gets wet), tau = (t - t_toe) "
-      "sqrt(g/d). Measured from the toe, the time is the wave's history on the slope alone: it "
-      "no longer holds the flat run B/c (B = 2 m is this scene's choice, the paper's is not "
-      "known) nor the paddle's start-up lambda/c (Goring 1978, Ren et al. Eq. 7: the crest "
-      "starts lambda = 3.8/k behind the paddle, k = sqrt(3H/(4d^3)), c = sqrt(g(d + H))). The "
-      "local depth at the toe is d, so h = d; the seawall's foot is 0.05 m above still water "
-      "and has no depth to scale with. The "
-      "control volume is dry until the run-up tongue reaches it and its first peak is that "
-      "arrival, so an origin there would put the peak at 0 by construction. t sqrt(g/d) from "
-      "the paddle's start is kept as a column; tau s is the time up the slope in units of its "
-      "run d/s over sqrt(g d).\n\n";
+      "Time origin: t_ref, when the incident crest passes gauge G2 at x = " +
+      num(kSlopeRef) +
+      " m (its largest elevation before the control volume gets wet), tau = (t - t_ref) "
+      "sqrt(g/d): the last point the layouts share, so the time holds neither the paddle's "
+      "start-up (Goring 1978, Ren et al. Eq. 7: the crest starts lambda = 3.8/k behind the "
+      "paddle) nor a flat run, which the paper's flume need not share, and the slopes are "
+      "compared on one clock. The control volume holds water when its depth is at least dx/2 = " +
+      num(wet_depth) +
+      " m; its first swash cycle runs from the first such sample to the first dry spell of " +
+      num(kSlopeDrySpell) +
+      " s, and its peaks (10 % prominence) are counted over the wet samples of that cycle: the "
+      "run-up tongue's arrival, then the backwash, fastest as the film drains. The plot shows "
+      "that cycle; later the volume only flickers wet under films of a few points.\n\n";
   Figure fr{"Froude number in the control volume",
-            "tau = (t - t_toe) sqrt(g/d), t_toe: incident crest at the toe",
+            "tau = (t - t_ref) sqrt(g/d), t_ref: incident crest at x = " + num(kSlopeRef) + " m",
             "Fr = V / sqrt(g d)",
             {},
             "set key top right\nset arrow from " + num(kSlopeFirstPeakPaper) + ", graph 0 to " +
@@ -803,7 +865,7 @@ void case_slope(Context& cx) {
                 ", graph 1 nohead dt 2 lc rgb 'black'\nset label 'Ren et al. first peak' at " +
                 num(kSlopeFirstPeakPaper) + ", graph 0.95 offset 0.5, 0"};
   Figure fo{"Seawall force",
-            "tau = (t - t_toe) sqrt(g/d), t_toe: incident crest at the toe",
+            "tau = (t - t_ref) sqrt(g/d), t_ref: incident crest at x = " + num(kSlopeRef) + " m",
             "F / (rho g d^2)",
             {},
             "set key top right"};
@@ -815,63 +877,98 @@ void case_slope(Context& cx) {
            {"1/10", 0.1}, {"1/12", 1.0 / 12}, {"1/15", 1.0 / 15}}) {
     char name[64];
     std::snprintf(name, sizeof name, "slope_%g_dx%g", s, dx);
-    Run r = run_scene(cx, "slope_seawall.lua", {{"s", num(s, 8)}, {"dx", num(dx)}}, name);
+    const double B = kSlopeShore - d / s;
+    Run r = run_scene(
+        cx, "slope_seawall.lua",
+        {{"s", num(s, 8)}, {"dx", num(dx)}, {"shore", num(kSlopeShore)}, {"x_ref", num(kSlopeRef)}},
+        name);
     const std::string sep = counts.empty() ? "" : ", ";
-    if (!r.ok) {
-      rows.push_back({label, "-", "-", "-", "-", "-", "-", cost_text(r)});
+    auto fail_row = [&](const std::string& why) {
+      rows.push_back({label, num(B, 3), "-", why, "-", "-", "-", "-", "-", cost_text(r)});
       two_peaks = first_ok = false;
       counts += sep + "-", taus += sep + "-";
+    };
+    if (!r.ok) {
+      fail_row("-");
       continue;
     }
     const Table cv = read_csv(r.dir / "control_volumes.csv");
-    // t_toe: the incident crest at G2 (x = B), before anything can come back from the shore
     const Table g = read_csv(r.dir / "gauges.csv");
-    double t_wet = kNaN;
-    for (std::size_t i = 0; i < cv.rows() && !std::isfinite(t_wet); ++i)
-      if (cv["points"][i] > 0) t_wet = cv["t"][i];
-    std::vector<double> tg, eg;
-    for (std::size_t i = 0; i < g.rows() && !(g["t"][i] >= t_wet); ++i)
-      tg.push_back(g["t"][i]), eg.push_back(g["G2"][i]);
-    const double t_toe = tg.size() >= 3 ? peak(tg, eg).first : kNaN;
-    Series sf{"s = " + label, {}, {}, "lines lw 2"};
-    std::vector<double> frs, t_paddle;
-    for (std::size_t i = 0; i < cv.rows(); ++i) {
-      sf.x.push_back((cv["t"][i] - t_toe) * std::sqrt(kGravity / d));
-      t_paddle.push_back(cv["t"][i] * std::sqrt(kGravity / d));
-      // Fr against the flat-bed depth, as the paper's axes
-      const double depth = cv["depth"][i];
-      const double V = cv["mean_speed"][i];
-      sf.y.push_back(depth > 0 ? V / std::sqrt(kGravity * d) : 0.0);
-      frs.push_back(sf.y.back());
+    const std::size_t n = cv.rows();
+    auto wet = [&](std::size_t i) { return cv["depth"][i] >= wet_depth; };
+    std::size_t i0 = 0;
+    while (i0 < n && !wet(i0)) ++i0;
+    if (i0 == n) {
+      fail_row("never wet");
+      continue;
     }
+    // t_ref: the incident crest at G2, before anything can come back from the shore
+    std::vector<double> tg, eg;
+    for (std::size_t i = 0; i < g.rows() && g["t"][i] < cv["t"][i0]; ++i)
+      tg.push_back(g["t"][i]), eg.push_back(g["G2"][i]);
+    const double t_ref = tg.size() >= 3 ? peak(tg, eg).first : kNaN;
+    // the first swash cycle ends where a dry spell of kSlopeDrySpell begins; n: still wet at
+    // the end of the run
+    const double dt_out = n >= 2 ? cv["t"][1] - cv["t"][0] : 0.01;
+    const auto spell = std::size_t(std::max(1.0, std::round(kSlopeDrySpell / dt_out)));
+    std::size_t i1 = n;
+    for (std::size_t i = i0; i + spell <= n && i1 == n; ++i) {
+      bool dry = true;
+      for (std::size_t j = i; j < i + spell && dry; ++j) dry = !wet(j);
+      if (dry) i1 = i;
+    }
+    const bool closed = i1 < n;
+    // Fr of the cycle's wet samples, framed by the dry volume before and after
+    std::vector<double> cy{0.0}, ct{cv["t"][i0] - dt_out};
+    for (std::size_t i = i0; i < i1; ++i)
+      if (wet(i))
+        cy.push_back(cv["mean_speed"][i] / std::sqrt(kGravity * d)), ct.push_back(cv["t"][i]);
+    if (closed) cy.push_back(0.0), ct.push_back(cv["t"][i1]);
+    const std::vector<std::size_t> pk = peaks(cy, 0.1);
+    // plotted: the dry volume before the cycle, then the cycle as counted
+    Series sf{"s = " + label, {}, {}, "lines lw 2"};
+    for (std::size_t i = 0; i < i0; ++i)
+      sf.x.push_back((cv["t"][i] - t_ref) * scale), sf.y.push_back(0);
+    for (std::size_t k = 1; k < cy.size(); ++k)
+      sf.x.push_back((ct[k] - t_ref) * scale), sf.y.push_back(cy[k]);
     fr.series.push_back(sf);
-    const std::vector<std::size_t> pk = peaks(frs, 0.1);
-    const double first = pk.empty() ? kNaN : t_paddle[pk.front()];
-    const double first_toe = pk.empty() ? kNaN : sf.x[pk.front()];
-    two_peaks = two_peaks && pk.size() == 2;
-    first_ok = first_ok && std::abs(first_toe - kSlopeFirstPeakPaper) <= tol;
-    counts += sep + std::to_string(pk.size()), taus += sep + num(first_toe, 4);
+    auto tau_at = [&](std::size_t k) { return k < pk.size() ? (ct[pk[k]] - t_ref) * scale : kNaN; };
+    auto fr_at = [&](std::size_t k) { return k < pk.size() ? cy[pk[k]] : kNaN; };
+    const double first_tau = tau_at(0);
+    two_peaks = two_peaks && closed && pk.size() == 2;
+    first_ok = first_ok && std::abs(first_tau - kSlopeFirstPeakPaper) <= tol;
+    const std::string count = std::to_string(pk.size()) + (closed ? "" : " (still wet at the end)");
+    counts += sep + count, taus += sep + num(first_tau, 4);
     const Table f = read_csv(r.dir / "forces.csv");
     Series sfo{"s = " + label, {}, {}, "lines lw 2"};
     double fmax = 0;
     for (std::size_t i = 0; i < f.rows(); ++i) {
-      sfo.x.push_back((f["t"][i] - t_toe) * std::sqrt(kGravity / d));
+      sfo.x.push_back((f["t"][i] - t_ref) * scale);
       sfo.y.push_back(f["Fx"][i] / (kRho * kGravity * d * d));
       fmax = std::max(fmax, sfo.y.back());
     }
     fo.series.push_back(sfo);
-    rows.push_back({label, num(t_toe, 4), std::to_string(pk.size()), num(first_toe, 4),
-                    num(first_toe * s, 3), num(first, 4), num(fmax, 4), cost_text(r)});
+    const double cycle_end = closed ? (cv["t"][i1] - t_ref) * scale : kNaN;
+    rows.push_back(
+        {label, num(B, 3), num(t_ref, 4), count, num(first_tau, 4) + " (" + num(fr_at(0), 3) + ")",
+         num(tau_at(1), 4) + " (" + num(fr_at(1), 3) + ")", num(cycle_end, 4),
+         num(pk.empty() ? kNaN : ct[pk.front()] * scale, 4), num(fmax, 4), cost_text(r)});
     js.push_back(json::Object{{"slope", s},
+                              {"flat_m", B},
                               {"froude_peaks", int(pk.size())},
-                              {"t_toe_s", t_toe},
-                              {"first_peak_tau_toe", first_toe},
-                              {"first_peak_t_sqrt_g_d", first},
+                              {"cycle_closed", closed},
+                              {"t_ref_s", t_ref},
+                              {"first_peak_tau", first_tau},
+                              {"first_peak_froude", fr_at(0)},
+                              {"second_peak_tau", tau_at(1)},
+                              {"second_peak_froude", fr_at(1)},
+                              {"cycle_end_tau", cycle_end},
                               {"F_peak_over_rho_g_d2", fmax},
                               {"wall_s", r.wall_s}});
   }
   cx.md += md_table(
-      {"slope", "t_toe [s]", "Froude peaks", "first peak at tau", "tau s",
+      {"slope", "flat B [m]", "t_ref [s]", "Froude peaks (first cycle)", "first peak at tau (Fr)",
+       "second peak at tau (Fr)", "cycle ends at tau",
        "first peak at t sqrt(g/d), t from the paddle's start", "peak F/(rho g d^2)", "cost"},
       rows);
   cx.md += "\n";
@@ -880,11 +977,11 @@ void case_slope(Context& cx) {
   cx.results.emplace_back("slope", json::Value(js));
   const bool fine = dx < 0.011;
   criterion(cx, fine, two_peaks,
-            "slope: exactly two Froude peaks (10 % prominence) for every slope, as Ren et al. "
-            "Figs. 21-23 (1/10, 1/12, 1/15: " +
+            "slope: exactly two Froude peaks (10 % prominence) in the control volume's first "
+            "swash cycle for every slope, as Ren et al. Figs. 21-23 (1/10, 1/12, 1/15: " +
                 counts + ")");
   criterion(cx, fine, first_ok,
-            "slope: first Froude peak at tau = (t - t_toe) sqrt(g/d) within " + num(tol, 3) + " (" +
+            "slope: first Froude peak at tau = (t - t_ref) sqrt(g/d) within " + num(tol, 3) + " (" +
                 num(100 * kSlopeFirstPeakTol) + " %) of Ren et al. Figs. 21-23's t sqrt(g/h) = " +
                 num(kSlopeFirstPeakPaper) + " for every slope (1/10, 1/12, 1/15: " + taus + ")");
 }
