@@ -43,3 +43,17 @@ if(TARGET test_cli)
   add_dependencies(test_cli flume)
   target_compile_definitions(test_cli PRIVATE FLUME_BINARY="$<TARGET_FILE:flume>")
 endif()
+
+# The validation cases at the paper's resolution (label "slow", not in the default run): `flume
+# validate CASE...` exits non-zero when a criterion fails. Run-up and impact share their runs.
+# Reports in build/validate/.
+if(TARGET flume)
+  foreach(cases flat "runup impact" slope dam_break)
+    string(REPLACE " " ";" case_list "${cases}")
+    string(REPLACE " " "_" tag "${cases}")
+    add_test(NAME "slow: validate ${cases}"
+             COMMAND flume validate ${case_list} --out ${CMAKE_BINARY_DIR}/validate/${tag})
+    set_tests_properties("slow: validate ${cases}" PROPERTIES LABELS slow TIMEOUT 5400
+                         ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+  endforeach()
+endif()
