@@ -7,15 +7,17 @@
 -- Froude number (the paper's Figs. 21-23), and the wall's force history. `flume validate
 -- slope` plots Fr = V / sqrt(g d) against tau = (t - t_ref) sqrt(g/d), t_ref the time the
 -- incident crest passes gauge G2 at x_ref, the gentlest slope's toe (its largest elevation
--- before the control volume gets wet): the last point the layouts share, free of the flat run
--- and the paddle's start-up, which the paper's flume need not share.
+-- before the control volume gets wet): the last point the layouts share, free of the paddle's
+-- start-up and of the flat run up to x_ref, which the paper's flume need not share.
 local d      = param("d", 0.2)          -- still water depth over the flat bed [m]
 local eps    = param("eps", 0.3)        -- incident H/d [-]
 local s      = param("s", 1 / 15)       -- slope gradient (rise over run)
 -- still-water shoreline, from the paddle [m]: 2 m of flat in front of a 1/15 slope by default
 local shore  = param("shore", 2.0 + d * 15)
-local x_ref  = param("x_ref", 2.0)      -- gauge G2, the time origin of validate [m]
-local crest  = param("crest", 0.25)     -- crest of the slope (foot of the seawall) above the bed [m]
+-- gauge G2, the time origin of validate [m]: the toe of a 1/15 slope to the same shore
+local x_ref  = param("x_ref", shore - d * 15)
+-- crest of the slope (foot of the seawall) above the bed [m]
+local crest  = param("crest", 0.25)
 local dx     = param("dx", 0.01)        -- cell size [m]
 -- points per cell: with the paper's 4 a wave loses 0.3-0.7 % of H per m, with 9 a placed one none
 local ppc    = param("ppc", 4)
@@ -25,7 +27,8 @@ local frames = param("frames", false)
 local B = shore - d / s                 -- flat length between the paddle and the toe [m]
 if B < 0.5 then
   error(string.format("shore = %g m leaves %g m of flat in front of the slope s = %g (at least "
-                      .. "0.5 m for the paddle's wave to form): raise shore", shore, B, s))
+                      .. "0.5 m, room for the paddle's stroke and a gauge): raise shore",
+                      shore, B, s))
 end
 if x_ref > B then
   error(string.format("x_ref = %g m lies on the slope s = %g (toe at %g m): the time origin must "

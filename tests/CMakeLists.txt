@@ -1,6 +1,6 @@
 # doctest suites, one executable per module folder (tests/<module>/*.cpp), discovered into ctest.
-# Suites in tests/slow/ are the long physics validations: label "slow", not run by default
-#   (the README's test command runs `ctest -LE slow`; run them with `ctest -L slow`).
+# The long physics validations (`flume validate`, below) carry the label "slow" and are not run
+#   by default (the README's test command runs `ctest -LE slow`; run them with `ctest -L slow`).
 find_package(doctest 2.4 CONFIG REQUIRED)
 include(doctest)
 
@@ -54,6 +54,6 @@ if(TARGET flume)
     add_test(NAME "slow: validate ${cases}"
              COMMAND flume validate ${case_list} --out ${CMAKE_BINARY_DIR}/validate/${tag})
     set_tests_properties("slow: validate ${cases}" PROPERTIES LABELS slow TIMEOUT 5400
-                         ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+                         RUN_SERIAL TRUE ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
   endforeach()
 endif()

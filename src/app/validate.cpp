@@ -428,9 +428,10 @@ double su_mirie(double e) {
 }  // Su & Mirie (1980)
 
 // The closest any run-up curve within 3 % of Su & Mirie over H/d = 0.1-0.5 (the first run-up
-// criterion) comes to experiments (eps_i, r_i), if it departs from the theory smoothly:
+// criterion) comes to experiments (eps_i, r_i), if it departs from the theory as a quadratic:
 // R = SM(eps) (1 + delta(eps)), delta a quadratic through its values at H/d = 0.1, 0.3 and 0.5,
-// each searched over -3..3 % in 0.2 % steps, kept where |delta| <= 3 % all over 0.1-0.5.
+// each searched over -3..3 % in 0.2 % steps, kept where |delta| <= 3 % all over 0.1-0.5 (above
+// 0.5, three of the experiments, delta runs on as the same quadratic).
 // Returns the least RMS percent deviation and delta at 0.1, 0.3, 0.5 [-].
 std::array<double, 4> su_mirie_band_bound(const std::vector<double>& eps,
                                           const std::vector<double>& r) {
@@ -486,7 +487,6 @@ double monotone_cubic(const std::vector<double>& x, const std::vector<double>& y
 
 std::vector<WallRun> wall_runs;  // the piston's, shared by runup and impact
 std::vector<WallRun> wave_runs;  // the exact wave placed in the water, for runup
-
 
 // One run of runup_wall.lua: the piston with the paddle of the options (the paper's 4 points
 // per cell), or (wave = true) the exact wave placed in the water in front of the wall, with
@@ -645,7 +645,7 @@ void case_runup(Context& cx) {
       pct(band[0]) + " (delta " + pct(100 * band[1]) + ", " + pct(100 * band[2]) + ", " +
       pct(100 * band[3]) +
       " at H/d = 0.1, 0.3, 0.5): a run-up curve that meets the Su & Mirie criterion and "
-      "departs from the theory smoothly cannot meet the 5 % one. Only a curve that follows "
+      "departs from the theory as a quadratic cannot meet the 5 % one. Only a curve that follows "
       "the experiments' scatter point by point gets nearer.\n\n";
   cx.results.emplace_back("runup_chan_street",
                           json::Value(json::Object{{"points", json::Value(ejs)},
@@ -824,7 +824,7 @@ constexpr double kSlopeRef = 2.0;
 constexpr double kSlopeDrySpell = 0.1;
 
 void case_slope(Context& cx) {
-  const double d = 0.2;
+  const double d = 0.2, eps = 0.3;  // still depth [m], incident H/d [-]
   const double dx = cx.opt.quick ? 0.02 : 0.01;
   const double tol = kSlopeFirstPeakTol * kSlopeFirstPeakPaper;
   // the control volume holds water when its depth is at least half a cell [m]: a thinner film
@@ -833,10 +833,11 @@ void case_slope(Context& cx) {
   const double scale = std::sqrt(kGravity / d);  // tau per second [1/s]
   cx.md += "## Slopes in front of a seawall (dx = " + num(dx) + " m)\n\n";
   cx.md +=
-      "H/d = 0.3, slopes 1/10, 1/12, 1/15 up to a crest 0.25 m above the bed where the seawall "
+      "H/d = " + num(eps) +
+      ", slopes 1/10, 1/12, 1/15 up to a crest 0.25 m above the bed where the seawall "
       "stands. The slopes share the shore: still water meets each " +
       num(kSlopeShore) + " m from the paddle, so the flat in front is B = " + num(kSlopeShore) +
-      " m - d/s long (2, 2.6 and 3 m) and the three flumes are the same up to x = " +
+      " m - d/s long (3, 2.6 and 2 m) and the three flumes are the same up to x = " +
       num(kSlopeRef) +
       " m, the gentlest slope's toe. Froude number Fr = V / sqrt(g d) in a control volume two "
       "cells wide where still water meets the slope (d the still depth over the flat bed). "
@@ -846,10 +847,20 @@ void case_slope(Context& cx) {
       "Time origin: t_ref, when the incident crest passes gauge G2 at x = " +
       num(kSlopeRef) +
       " m (its largest elevation before the control volume gets wet), tau = (t - t_ref) "
-      "sqrt(g/d): the last point the layouts share, so the time holds neither the paddle's "
-      "start-up (Goring 1978, Ren et al. Eq. 7: the crest starts lambda = 3.8/k behind the "
-      "paddle) nor a flat run, which the paper's flume need not share, and the slopes are "
-      "compared on one clock. The control volume holds water when its depth is at least dx/2 = " +
+      "sqrt(g/d): the last point the layouts share, so the slopes are compared on one clock "
+      "that holds neither the paddle's start-up (Goring 1978, Ren et al. Eq. 7: the crest starts "
+      "lambda = 3.8/k behind the paddle) nor the flat run up to x = " +
+      num(kSlopeRef) + " m, which the paper's flume need not share. The origin lies " +
+      num(kSlopeShore - kSlopeRef) +
+      " m seaward of the shore; the wave covers it at about the flat-bed celerity sqrt(g (d + "
+      "H)) on every slope, so the first peak comes near " +
+      num((kSlopeShore - kSlopeRef) / (d * std::sqrt(1 + eps)), 3) +
+      " whatever the slope, and an origin 0.3 m nearer or farther would shift it by the "
+      "criterion's whole band. That the paper's three figures share one first-peak time says "
+      "its layouts share the shore too (from a common toe the arrival scales with d/s); its "
+      "origin's distance from the shore is not known, and this one is the gentlest slope's "
+      "toe. "
+      "The control volume holds water when its depth is at least dx/2 = " +
       num(wet_depth) +
       " m; its first swash cycle runs from the first such sample to the first dry spell of " +
       num(kSlopeDrySpell) +
@@ -907,6 +918,11 @@ void case_slope(Context& cx) {
     for (std::size_t i = 0; i < g.rows() && g["t"][i] < cv["t"][i0]; ++i)
       tg.push_back(g["t"][i]), eg.push_back(g["G2"][i]);
     const double t_ref = tg.size() >= 3 ? peak(tg, eg).first : kNaN;
+    // a largest elevation on the window's last sample is no crest passing
+    if (!std::isfinite(t_ref) || t_ref >= tg.back()) {
+      fail_row("no crest at G2 before the control volume got wet");
+      continue;
+    }
     // the first swash cycle ends where a dry spell of kSlopeDrySpell begins; n: still wet at
     // the end of the run
     const double dt_out = n >= 2 ? cv["t"][1] - cv["t"][0] : 0.01;
@@ -937,7 +953,8 @@ void case_slope(Context& cx) {
     const double first_tau = tau_at(0);
     two_peaks = two_peaks && closed && pk.size() == 2;
     first_ok = first_ok && std::abs(first_tau - kSlopeFirstPeakPaper) <= tol;
-    const std::string count = std::to_string(pk.size()) + (closed ? "" : " (still wet at the end)");
+    const std::string count =
+        std::to_string(pk.size()) + (closed ? "" : " (the run ended within the cycle)");
     counts += sep + count, taus += sep + num(first_tau, 4);
     const Table f = read_csv(r.dir / "forces.csv");
     Series sfo{"s = " + label, {}, {}, "lines lw 2"};
