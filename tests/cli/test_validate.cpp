@@ -1,14 +1,19 @@
 // `flume validate` as users call it: --list names every case, bad cases and options are bad
-// input (exit code 2) that write nothing. The validation runs themselves are long and live in
-// `flume validate` and the slow label.
+// input (exit code 2) that write nothing. The validation runs at the paper's resolution are long
+// and live in `flume validate` and the slow label; the slopes run here coarse (dx = 0.02 m,
+// about 70 s on 2 cores), as they are the one case whose judging is more than a number.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "cli/helpers.hpp"
+#include "core/json.hpp"
 
 using namespace flume::cli_test;
+namespace json = flume::json;
 
 TEST_CASE("flume validate --list names every case") {
   TempDir tmp;
@@ -41,4 +46,34 @@ TEST_CASE("flume validate with a bad case or option is bad input and writes noth
     check_bad_input(args, tmp.path(), c.names);
   }
   CHECK(files_below(tmp.path()).empty());
+}
+
+TEST_CASE("flume validate slope --quick: two Froude peaks on every slope, the first together") {
+  TempDir tmp;
+  const Run r = run_flume({"validate", "slope", "--quick", "--threads", "2", "--out", "report"},
+                          tmp.path(), 600);
+  CAPTURE(describe(r));
+  // coarse runs are reported, not judged: the exit code says the runs went through
+  REQUIRE(r.exit_code == 0);
+  CHECK(contains(read_file(tmp / "report/report.md"), "## Slopes in front of a seawall"));
+  CHECK(fs::exists(tmp / "report/slope_froude.png"));
+  const json::Value v = json::parse(read_file(tmp / "report/validate.json"));
+  const json::Array& slopes = v["slope"].as_array();
+  REQUIRE(slopes.size() == 3);
+  double lo = 1e9, hi = -1e9;
+  for (const json::Value& s : slopes) {
+    CAPTURE(s["slope"].as_number());
+    // the run-up tongue's arrival and the backwash, in a swash cycle that ends within the run
+    CHECK(s["cycle_closed"].as_bool());
+    CHECK(s["froude_peaks"].as_number() == 2);
+    // measured at dx = 0.02: 13.32, 13.66, 14.09 (dx = 0.01: 13.12, 13.33, 13.35; paper 13.5)
+    const double tau = s["first_peak_tau"].as_number();
+    CHECK(std::abs(tau - 13.5) <= 1.35);
+    lo = std::min(lo, tau), hi = std::max(hi, tau);
+    // the tongue runs faster than the backwash drains
+    CHECK(s["first_peak_froude"].as_number() > s["second_peak_froude"].as_number());
+  }
+  // the slopes share the shore, so the tongue arrives together: 0.77 apart at dx = 0.02, where a
+  // common toe put them 4.6 apart
+  CHECK(hi - lo < 1.5);
 }
