@@ -22,6 +22,10 @@ local dx     = param("dx", 0.01)        -- cell size [m]
 -- points per cell: with the paper's 4 a wave loses 0.3-0.7 % of H per m, with 9 a placed one none
 local ppc    = param("ppc", 4)
 local scheme = param("scheme", "paper")
+-- 0: the solver's defaults (Cs 10 x the expected flow speed, courant 0.4); 9 points per cell ran
+-- the 1/10 slope through with sound_speed = 48 [m/s] and courant = 0.2
+local sound_speed = param("sound_speed", 0)
+local courant = param("courant", 0)
 local frames = param("frames", false)
 
 local B = shore - d / s                 -- flat length between the paddle and the toe [m]
@@ -50,4 +54,5 @@ runup  { body = "seawall" }
 -- long enough for the wave to reach the shore and the control volume to run up, drain and dry
 local until_t = param("until_t", shore / math.sqrt(9.81 * d) + 6.0) -- [s]
 output { until_t = until_t, every = 0.01, frames = frames }
-solver { scheme = scheme }
+solver { scheme = scheme, sound_speed = sound_speed > 0 and sound_speed or nil,
+         courant = courant > 0 and courant or nil }
