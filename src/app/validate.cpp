@@ -600,13 +600,14 @@ void case_runup(Context& cx) {
   // by up to 12 % (0.66 and 0.74 at 0.31; 1.36 and 1.51 at 0.55), so the measure is the RMS
   // of the percent deviations, with their mean (the bias) and the worst beside it.
   std::vector<std::vector<std::string>> erows;
-  std::vector<double> dev_fl, dev_th, dev_p, eps_p, r_p;
+  std::vector<double> dev_fl, dev_th, dev_p, eps_p, r_p, ex_eps, ex_r;
   for (const WallRun& w : wall_runs)
     if (std::isfinite(w.R)) eps_p.push_back(w.eps), r_p.push_back(w.R);
   json::Array ejs;
   for (std::size_t i = 0; i < ex.rows(); ++i) {
     const double e = ex["H_over_d"][i], r = ex["R_over_d"][i];
     if (e > 0.6 + 1e-9) continue;
+    ex_eps.push_back(e), ex_r.push_back(r);
     const double fl = monotone_cubic(eps_ok, r_ok, e), th = su_mirie(e);
     const double dfl = 100 * (fl - r) / r, dth = 100 * (th - r) / r;
     if (std::isfinite(dfl)) dev_fl.push_back(dfl);
@@ -625,10 +626,6 @@ void case_runup(Context& cx) {
     return std::array<double, 3>{mean / n, std::sqrt(ms / n), worst};
   };
   const auto sf = stats(dev_fl), st = stats(dev_th), sp_ = stats(dev_p);
-  std::vector<double> ex_eps, ex_r;
-  for (std::size_t i = 0; i < ex.rows(); ++i)
-    if (ex["H_over_d"][i] <= 0.6 + 1e-9)
-      ex_eps.push_back(ex["H_over_d"][i]), ex_r.push_back(ex["R_over_d"][i]);
   const auto band = su_mirie_band_bound(ex_eps, ex_r);
   cx.md += "Against the Chan & Street (1970) experiments up to H/d = 0.6:\n\n";
   cx.md +=
@@ -837,8 +834,9 @@ void case_slope(Context& cx) {
       ", slopes 1/10, 1/12, 1/15 up to a crest 0.25 m above the bed where the seawall "
       "stands. The slopes share the shore: still water meets each " +
       num(kSlopeShore) + " m from the paddle, so the flat in front is B = " + num(kSlopeShore) +
-      " m - d/s long (3, 2.6 and 2 m) and the three flumes are the same up to x = " +
-      num(kSlopeRef) +
+      " m - d/s long (" + num(kSlopeShore - d / 0.1, 3) + ", " + num(kSlopeShore - d * 12, 3) +
+      " and " + num(kSlopeShore - d * 15, 3) +
+      " m) and the three flumes are the same up to x = " + num(kSlopeRef) +
       " m, the gentlest slope's toe. Froude number Fr = V / sqrt(g d) in a control volume two "
       "cells wide where still water meets the slope (d the still depth over the flat bed). "
       "Paper (Ren et al. Figs. 21-23): two Froude peaks, the first near t sqrt(g/h) = " +
