@@ -44,9 +44,19 @@ local frames = param("frames", false)
 -- projection only: the FLIP fraction of its transfer (0: APIC) and its volume correction
 local flip = param("flip", -1)  -- -1: the scheme's default
 local volume_gain = param("volume_gain", 0.1)
+-- weakly compressible schemes, the fidelity switches (README "Schemes"): Eq. 30's length
+-- ("spacing" or "cell") and sound ("rest" or "local"), how contact forces enter P2G ("shape" or
+-- "surface"); "" = the scheme's default. guard = false: the paper's contact spring alone.
+local step_length = param("step_length", "")
+local step_sound = param("step_sound", "")
+local spread = param("spread", "")
+local guard = param("guard", true)
+local function opt(v) if v == "" then return nil end return v end
 local cfl = param("cfl", scheme == "projection" and 0.5 or 0.3)
 
 output { until_t = until_t, every = 0.01, frames = frames }
 solver { scheme = scheme, precision = precision, cfl = cfl,
          volume_gain = scheme == "projection" and volume_gain or nil,
-         flip = flip >= 0 and flip or nil }
+         flip = flip >= 0 and flip or nil,
+         step_length = opt(step_length), step_sound = opt(step_sound) }
+contact { spread = opt(spread), guard = guard }

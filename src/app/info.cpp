@@ -104,7 +104,16 @@ void info(const RunOptions& opt) {
        "rho0 " + format("%g", m.rho0) + " kg/m^3, mu " + format("%g", m.viscosity) + " Pa s, top " +
            format("%g", m.water_top) + " m" +
            (m.has_still_level ? ", still level " + format("%g", m.still_level) + " m" : ""));
-  line("scheme", m.scheme_name + (m.engine.smooth_j ? ", pressure from grid-projected J" : ""));
+  std::string scheme = m.scheme_name;
+  if (!m.projection) {
+    if (m.engine.transfer == mpm::TransferKind::flip)
+      scheme += ", FLIP " + format("%g", m.engine.flip);
+    if (m.contact)
+      scheme += m.engine.contact_spread == mpm::ContactSpread::shape
+                    ? ", contact forces on the shape functions"
+                    : ", contact forces on the surface nodes";
+  }
+  line("scheme", scheme + (m.engine.smooth_j ? ", pressure from grid-projected J" : ""));
   if (m.projection) {
     line("water", "incompressible (pressure projection): no sound speed");
     line("time step", "cfl dx / max(|v|, |v_body|) (cfl " + format("%g", m.projection_cfl) +
@@ -117,12 +126,14 @@ void info(const RunOptions& opt) {
              (desc.solver.sound_speed
                   ? " (scene)"
                   : " (10 x expected flow speed " + format("%.3g", m.expected_speed) + " m/s)"));
-    line("time step", format("%.3g", m.dt_initial) + " s (Eq. 30: acoustic " +
-                          format("%.3g", m.dt_acoustic) + " s, contact " +
-                          (std::isfinite(m.dt_contact) ? format("%.3g", m.dt_contact) + " s"
-                                                       : std::string("none")) +
-                          "; courant " + format("%g", m.courant) + ", cfl " + format("%g", m.cfl) +
-                          ")");
+    const bool on_cell = std::abs(m.step_length - m.dx) < 1e-12 * m.dx;
+    line("time step",
+         format("%.3g", m.dt_initial) + " s (Eq. 30: acoustic " + format("%.3g", m.dt_acoustic) +
+             " s on the " + (on_cell ? "cell" : "point spacing") +
+             (m.step_sound_local ? " and the local sound speed" : "") + ", contact " +
+             (std::isfinite(m.dt_contact) ? format("%.3g", m.dt_contact) + " s"
+                                          : std::string("none")) +
+             "; courant " + format("%g", m.courant) + ", cfl " + format("%g", m.cfl) + ")");
   }
   line("run", format("%g", m.t_end) + " s, output every " + format("%g", m.output_every) + " s, ~" +
                   std::to_string(m.steps_estimate) + " steps, ~" +

@@ -38,6 +38,10 @@
 namespace flume::mpm {
 
 enum class TransferKind { flip, apic };
+// A point force into P2G (Eq. 12's external force): with the point's shape functions (shape, as
+// the paper treats every external force), or with those weighted by the linear hat at the
+// traction point and renormalised (surface: the nodes at the water's boundary take it).
+enum class ContactSpread { shape, surface };
 
 // The flume's box: grid boundary conditions on the nodes at or beyond each wall. Separable: a
 // node may move away from a wall but not into it; no_slip also stops the tangential motion of
@@ -53,7 +57,9 @@ struct EngineConfig {
   std::array<int, 2> blocks{0, 0};  // grid blocks along x and z
   ShapeKind shape = ShapeKind::gimp;
   TransferKind transfer = TransferKind::flip;
-  double flip = 0.99;          // [-] FLIP fraction (1 = pure FLIP, 0 = PIC)
+  double flip = 0.99;  // [-] FLIP fraction (1 = pure FLIP, 0 = PIC)
+  // how add_point_forces spreads a point's contact force over the grid
+  ContactSpread contact_spread = ContactSpread::surface;
   double lp_cells = 0.25;      // [-] GIMP half-width of a point's domain, in cells
   double rho0 = 1000;          // [kg/m^3] rest density in the EOS
   double sound_speed = 20;     // [m/s] Cs in the Tait EOS (Eq. 23)

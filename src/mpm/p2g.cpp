@@ -318,6 +318,7 @@ void Engine<T>::add_point_forces(const std::vector<PointForce>& forces, double d
   // flip: into the force field; apic: the impulse dt f into the momentum field (Eq. 12)
   const int fxf = apic ? kPx : kFx, fzf = apic ? kPz : kFz;
   const T scale = apic ? T(dt) : T(1);
+  const bool surface = cfg_.contact_spread == ContactSpread::surface;
   visit_shape(cfg_.shape, [&](auto shape_tag) {
     using S = decltype(shape_tag);
     constexpr int SP = S::support;
@@ -337,6 +338,10 @@ void Engine<T>::add_point_forces(const std::vector<PointForce>& forces, double d
       const int sbz = S::eval(az, inv_h, T(1e-6), sz, tmp);
       T ux[SP], uz[SP];
       for (int a = 0; a < SP; ++a) {
+        if (!surface) {  // the paper: the force spread with the point's shape functions alone
+          ux[a] = wx[a], uz[a] = wz[a];
+          continue;
+        }
         const int kx = gbx + a - sbx, kz = gbz + a - sbz;
         ux[a] = wx[a] * (kx >= 0 && kx < SP ? sx[kx] : T(0));
         uz[a] = wz[a] * (kz >= 0 && kz < SP ? sz[kz] : T(0));
@@ -347,7 +352,7 @@ void Engine<T>::add_point_forces(const std::vector<PointForce>& forces, double d
       // fall back to the point's weights if it ever does
       if (!(sum_x > T(0))) std::copy(wx, wx + SP, ux), sum_x = 1;
       if (!(sum_z > T(0))) std::copy(wz, wz + SP, uz), sum_z = 1;
-      const T norm = T(1) / (sum_x * sum_z);
+      const T norm = surface ? T(1) / (sum_x * sum_z) : T(1);
       for (int b = 0; b < SP; ++b)
         for (int a = 0; a < SP; ++a) {
           const long n = grid_.node_index(gbx + a, gbz + b);

@@ -380,9 +380,13 @@ void SceneBuilder::front(const SourceLoc& loc, const Value& t) {
 
 void SceneBuilder::contact(const SourceLoc& loc, const Value& t) {
   once("contact", !desc_.contact.loc.empty(), desc_.contact.loc, loc);
-  Args a("contact", loc, t, {"kn", "gn", "gt", "sphero_radius", "guard", "thickness"});
+  Args a("contact", loc, t, {"kn", "gn", "gt", "sphero_radius", "guard", "thickness", "spread"});
   ContactDef c = read_contact(a);
   c.thickness = a.opt_number("thickness", kPositive);
+  if (a.has("spread"))
+    c.spread =
+        a.choice("spread", ContactDef::Spread::shape,
+                 {{"shape", ContactDef::Spread::shape}, {"surface", ContactDef::Spread::surface}});
   desc_.contact = c;
 }
 
@@ -402,9 +406,10 @@ void SceneBuilder::output(const SourceLoc& loc, const Value& t) {
 
 void SceneBuilder::solver(const SourceLoc& loc, const Value& t) {
   once("solver", desc_.has_solver, desc_.solver.loc, loc);
-  Args a("solver", loc, t,
-         {"scheme", "shape", "transfer", "precision", "flip", "sound_speed", "courant", "cfl",
-          "smoothing", "gamma", "r_extend", "tolerance", "volume_gain"});
+  Args a(
+      "solver", loc, t,
+      {"scheme", "shape", "transfer", "precision", "flip", "sound_speed", "courant", "cfl",
+       "step_length", "step_sound", "smoothing", "gamma", "r_extend", "tolerance", "volume_gain"});
   using S = SolverDef;
   S s;
   s.scheme = a.choice("scheme", s.scheme,
@@ -413,14 +418,16 @@ void SceneBuilder::solver(const SourceLoc& loc, const Value& t) {
                        {"projection", S::Scheme::projection}});
   // the keys of one family are errors in the other
   if (s.scheme == S::Scheme::projection) {
-    for (const char* k : {"shape", "transfer", "sound_speed", "courant", "smoothing", "gamma"})
+    for (const char* k : {"shape", "transfer", "sound_speed", "courant", "step_length",
+                          "step_sound", "smoothing", "gamma"}) {
+      const std::string key = k;
+      const bool acoustic = key == "sound_speed" || key == "gamma" || key == "courant" ||
+                            key == "step_length" || key == "step_sound";
       if (a.has(k))
         a.fail_msg(k, std::string("only the weakly compressible schemes (paper, apic) read it; "
                                   "scheme \"projection\" is incompressible and has no ") +
-                          (std::string(k) == "sound_speed" || std::string(k) == "gamma" ||
-                                   std::string(k) == "courant"
-                               ? "sound speed"
-                               : "such option"));
+                          (acoustic ? "sound speed" : "such option"));
+    }
   } else {
     for (const char* k : {"tolerance", "volume_gain"})
       if (a.has(k)) a.fail_msg(k, "only scheme \"projection\" reads it");
@@ -434,10 +441,16 @@ void SceneBuilder::solver(const SourceLoc& loc, const Value& t) {
                           {{"flip", S::Transfer::flip}, {"apic", S::Transfer::apic}});
   s.precision =
       a.choice("precision", s.precision, {{"f64", S::Precision::f64}, {"f32", S::Precision::f32}});
-  s.flip = a.number("flip", s.flip, kFraction);
+  s.flip = a.opt_number("flip", kFraction);
   s.sound_speed = a.opt_number("sound_speed", kPositive);
   s.courant = a.number("courant", s.courant, kUnitInterval);
   s.cfl = a.number("cfl", s.cfl, kUnitInterval);
+  if (a.has("step_length"))
+    s.step_length = a.choice("step_length", S::StepLength::spacing,
+                             {{"spacing", S::StepLength::spacing}, {"cell", S::StepLength::cell}});
+  if (a.has("step_sound"))
+    s.step_sound = a.choice("step_sound", S::StepSound::rest,
+                            {{"rest", S::StepSound::rest}, {"local", S::StepSound::local}});
   if (a.has("smoothing"))
     s.smoothing = a.choice("smoothing", S::Smoothing::none,
                            {{"none", S::Smoothing::none}, {"grid_j", S::Smoothing::grid_j}});
@@ -449,7 +462,7 @@ void SceneBuilder::solver(const SourceLoc& loc, const Value& t) {
   // projection: FLIP 0.99 unless the scene asks otherwise (0 = APIC): APIC's transfer loses a
   // travelling wave step by step (H/d 0.5 at dx 0.01: crest -3.0 % at 7.5 m, FLIP -1.0 %, both
   // with steps on the long-wave celerity)
-  if (s.scheme == S::Scheme::projection) s.projection_flip = a.has("flip") ? s.flip : 0.99;
+  if (s.scheme == S::Scheme::projection) s.projection_flip = s.flip ? *s.flip : 0.99;
   s.loc = loc;
   desc_.solver = s;
   desc_.has_solver = true;

@@ -149,7 +149,8 @@ void compile_scheme(Model& m, const SolverDef& sv) {
              : shape == S::Shape::quadratic ? mpm::ShapeKind::quadratic
                                             : mpm::ShapeKind::cubic;
   ec.transfer = transfer == S::Transfer::flip ? mpm::TransferKind::flip : mpm::TransferKind::apic;
-  ec.flip = sv.flip;
+  // Eq. 16 is pure FLIP; flume's own FLIP runs keep a 0.1 % PIC share (scene_desc.hpp)
+  ec.flip = sv.flip ? *sv.flip : sv.scheme == S::Scheme::paper ? 1.0 : 0.999;
   ec.lp_cells = 0.5 / per_axis;
   ec.gamma = sv.gamma;
   // grid_j smoothing on request: it removes the point-scale pressure modes of still water next
@@ -260,6 +261,13 @@ void compile_pistons(Model& m, const SceneDesc& desc, Extent& e) {
 void compile_bodies(Model& m, const SceneDesc& desc, Extent& e) {
   const FlumeDef& fl = *desc.flume;
   m.thickness = desc.contact.thickness ? *desc.contact.thickness : fl.dx;
+  // contact forces into P2G: the paper's shape functions, or flume's surface weights
+  using Spread = ContactDef::Spread;
+  const Spread spread = desc.contact.spread                              ? *desc.contact.spread
+                        : desc.solver.scheme == SolverDef::Scheme::paper ? Spread::shape
+                                                                         : Spread::surface;
+  m.engine.contact_spread =
+      spread == Spread::shape ? mpm::ContactSpread::shape : mpm::ContactSpread::surface;
   compile_pistons(m, desc, e);
   for (const WallDef& w : desc.walls) {
     BodyModel b;
@@ -372,8 +380,16 @@ void compile_time_step(Model& m, const SolverDef& sv, const Extent& e) {
   ec.sound_speed = m.sound_speed;
   m.courant = sv.courant;
   m.cfl = sv.cfl;
-  // Eq. (30): dt = kappa min(h / Cs, sqrt(m / k_n))
-  m.dt_acoustic = m.courant * h / m.sound_speed;
+  // Eq. (30): dt = kappa min(h_s / Cs, sqrt(m / k_n)), h_s the point spacing as the paper has
+  // it, or the cell; Cs at rest, or (Solver::control_dt) on the most compressed point plus |v|
+  using S = SolverDef;
+  const bool paper = sv.scheme == S::Scheme::paper;
+  const S::StepLength length = sv.step_length ? *sv.step_length
+                               : paper        ? S::StepLength::spacing
+                                              : S::StepLength::cell;
+  m.step_length = length == S::StepLength::spacing ? m.spacing : h;
+  m.step_sound_local = sv.step_sound ? *sv.step_sound == S::StepSound::local : !paper;
+  m.dt_acoustic = m.courant * m.step_length / m.sound_speed;
   m.dt_contact = std::numeric_limits<double>::infinity();
   const double point_mass = m.rho0 * m.spacing * m.spacing;  // [kg/m]
   for (const BodyModel& b : m.bodies)

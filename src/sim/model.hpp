@@ -81,13 +81,15 @@ struct Model {
   std::vector<InitialWave> initial_waves;
 
   // time
-  double t_end = 0;            // [s]
-  double output_every = 0.02;  // [s]
-  double courant = 0.4;        // kappa of Eq. 30
-  double cfl = 0.3;            // velocity CFL
-  double dt_acoustic = 0;      // [s] kappa h / Cs
-  double dt_contact = 0;       // [s] kappa sqrt(m / k_n) over the bodies (inf if none)
-  double dt_initial = 0;       // [s]
+  double t_end = 0;               // [s]
+  double output_every = 0.02;     // [s]
+  double courant = 0.4;           // kappa of Eq. 30
+  double cfl = 0.3;               // velocity CFL
+  double dt_acoustic = 0;         // [s] kappa h_s / Cs
+  double step_length = 0;         // [m] Eq. 30's h_s: the point spacing or the cell
+  bool step_sound_local = false;  // Eq. 30's Cs taken on the most compressed point plus |v|
+  double dt_contact = 0;          // [s] kappa sqrt(m / k_n) over the bodies (inf if none)
+  double dt_initial = 0;          // [s]
 
   std::vector<BodyModel> bodies;
   double r_extend = 0;   // [m] extra search radius for contact detection

@@ -86,6 +86,12 @@ struct ContactDef {
   // keep the water points' centres out of the body after each step (couple/coupling.hpp; not
   // in the paper; default on)
   std::optional<bool> guard;
+  // How a point's contact force enters P2G (Eqs. 28-29 into Eq. 12): "shape" spreads it with the
+  // point's own shape functions, as the paper does with any external force (default for
+  // "paper"); "surface" weights them by the linear hat at the traction point, renormalised, so
+  // the force lands on the nodes at the water's boundary (default for "apic"). Scene-wide only.
+  enum class Spread { shape, surface };
+  std::optional<Spread> spread;
   SourceLoc loc;
 };
 
@@ -214,12 +220,21 @@ struct SolverDef {
   std::optional<Shape> shape;        // overrides the preset
   std::optional<Transfer> transfer;  // overrides the preset
   enum class Precision { f64, f32 } precision = Precision::f64;
-  // [-] FLIP fraction in the FLIP/PIC blend (1 = pure FLIP). 0.999: at 0.99 the PIC share damps
-  // a solitary wave by 2.3 % over 1.5 m at dx = 0.01 and run-up R/d falls 3 % more (H/d = 0.5).
-  double flip = 0.999;
+  // [-] FLIP fraction in the FLIP/PIC blend (1 = pure FLIP). Default: 1 for "paper" (Eq. 16
+  // is pure FLIP); 0.999 where a scene asks for FLIP transfers under another scheme (at 0.99 the
+  // PIC share damps a solitary wave by 2.3 % over 1.5 m at dx = 0.01, R/d -3 % at H/d = 0.5).
+  std::optional<double> flip;
   std::optional<double> sound_speed;  // [m/s] artificial sound speed Cs; default from the flow
   double courant = 0.4;  // [-] kappa in Eq. 30 (0.5 lets GIMP + FLIP surges blow up at walls)
   double cfl = 0.3;      // [-] velocity CFL: dt <= cfl dx / max|v|
+  // Eq. 30's length h_s: the point spacing (the paper; default for "paper") or the cell dx
+  // (the length the grid resolves; default for "apic").
+  enum class StepLength { spacing, cell };
+  std::optional<StepLength> step_length;
+  // Eq. 30's sound speed: Cs of water at rest (the paper; default for "paper"), or the sound
+  // speed of the most compressed point plus the flow speed (Monaghan 1992; default for "apic").
+  enum class StepSound { rest, local };
+  std::optional<StepSound> step_sound;
   // Against weakly-compressible pressure noise: grid_j takes each point's pressure from J
   // projected through the grid (default none).
   enum class Smoothing { none, grid_j };

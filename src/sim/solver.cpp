@@ -396,12 +396,15 @@ void Solver<T>::control_dt() {
   const mpm::StepStats& st = s_.mpm.stats();
   const double v = st.max_speed;
   if (v > 0) dt = std::min(dt, model_.cfl * model_.dx / v);
-  // Eq. (30) takes the sound speed of water at rest; compressed water carries sound faster,
-  // c = Cs (rho/rho0)^((gamma-1)/2) from the Tait EOS (Eq. 23), and the flow adds its own speed:
-  // the acoustic limit is kappa h / (c + |v|) on the most compressed point (Monaghan 1992)
-  const double J = std::clamp(st.min_J, 0.5, 1.0);
-  const double c = model_.sound_speed * std::pow(J, -0.5 * (model_.engine.gamma - 1));
-  dt = std::min(dt, model_.courant * model_.dx / (c + v));
+  // Eq. (30) takes the sound speed of water at rest (dt_initial). With step_sound = "local":
+  // compressed water carries sound faster, c = Cs (rho/rho0)^((gamma-1)/2) from the Tait EOS
+  // (Eq. 23), and the flow adds its own speed: the acoustic limit is kappa h_s / (c + |v|) on the
+  // most compressed point (Monaghan 1992)
+  if (model_.step_sound_local) {
+    const double J = std::clamp(st.min_J, 0.5, 1.0);
+    const double c = model_.sound_speed * std::pow(J, -0.5 * (model_.engine.gamma - 1));
+    dt = std::min(dt, model_.courant * model_.step_length / (c + v));
+  }
   if (model_.free_bodies) dt = std::min(dt, model_.courant * s_.world.stable_dt());
   set_dt(dt, v);
 }

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "choices.hpp"
 #include "probe/probes.hpp"
 #include "scene/load.hpp"
 #include "sim/solver.hpp"
@@ -37,29 +38,41 @@ struct Runner {
 
 TEST_CASE("a seawall holds still water with rho g d^2 / 2 and nothing leaks through it") {
   // the seawall scene with the wave removed: a piston at rest (start after the end) and the wall
-  // at the paper's resolution (dx = 0.01 m); at dx = 0.02 m the force wanders by ~2 %
-  SceneDesc d = scene::load_scene(scene_path("seawall.lua"), {{"dx", "0.01"}});
-  d.pistons.front().start = 10;
-  d.output.until_t = 0.6;
-  Runner<double> r(d);
-  const int wall = r.model.body_index("seawall");
-  const double expected = 0.5 * 1000 * kGravity * 0.2 * 0.2;  // rho g d^2 / 2 [N/m]
-  double worst = 0;
-  for (double t = 0.05; t <= 0.6 + 1e-9; t += 0.05) {
-    r.run_until(t);
-    const double F = r.state.loads[std::size_t(wall)].force.x();
-    worst = std::max(worst, std::abs(F - expected) / expected);
+  // at the paper's resolution (dx = 0.01 m); at dx = 0.02 m the force wanders by ~2 %. flume's
+  // surface spread of the contact forces holds it within 2 %; the paper's shape-function spread
+  // (scheme paper's default) lets it wander 2.4 % (measured), held to 3 %
+  using Spread = ContactDef::Spread;
+  for (const Spread spread : {Spread::surface, Spread::shape}) {
+    SceneDesc d = scene::load_scene(scene_path("seawall.lua"), {{"dx", "0.01"}});
+    d.pistons.front().start = 10;
+    d.output.until_t = 0.6;
+    d.contact.spread = spread;
+    Runner<double> r(d);
+    const int wall = r.model.body_index("seawall");
+    const double expected = 0.5 * 1000 * kGravity * 0.2 * 0.2;  // rho g d^2 / 2 [N/m]
+    double worst = 0;
+    for (double t = 0.05; t <= 0.6 + 1e-9; t += 0.05) {
+      r.run_until(t);
+      const double F = r.state.loads[std::size_t(wall)].force.x();
+      worst = std::max(worst, std::abs(F - expected) / expected);
+    }
+    const bool surface = spread == Spread::surface;
+    const std::string name = surface ? "surface" : "shape";
+    MESSAGE("still-water force on the seawall, "
+            << name << " spread: worst deviation " << 100 * worst
+            << " % of rho g d^2/2 = " << expected << " N/m over 0.6 s; leaks " << r.state.leaks);
+    CHECK(worst < (surface ? 0.02 : 0.03));
+    CHECK(r.state.leaks == 0);
   }
-  MESSAGE("still-water force on the seawall: worst deviation "
-          << 100 * worst << " % of rho g d^2/2 = " << expected << " N/m over 0.6 s; leaks "
-          << r.state.leaks);
-  CHECK(worst < 0.02);
-  CHECK(r.state.leaks == 0);
 }
 
 TEST_CASE("a generated wave runs up the seawall; no point passes the paddle or the wall") {
   // coarse (dx = 0.02 m, 10 cells over the depth): R/d within 10 % of Su & Mirie for H/d = 0.3
+  // with flume's choices; the paper's own (scheme paper's defaults) give -16.4 % here (measured),
+  // nearly all of it from spreading the contact forces with the shape functions (the fidelity
+  // table of flume validate)
   SceneDesc d = scene::load_scene(scene_path("seawall.lua"), {{"dx", "0.02"}, {"eps", "0.3"}});
+  test::use_flume_choices(d);
   d.output.until_t = 3.0;
   Runner<double> r(d);
   r.run_until(3.0);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "choices.hpp"
 #include "probe/probes.hpp"
 #include "scene/load.hpp"
 #include "sim/solver.hpp"
@@ -33,6 +34,9 @@ Crests run_flat(const std::string& theory, const std::string& incident = "piston
                                       {"incident", incident},
                                       {"ppc", ppc},
                                       {"sound_speed", sound_speed}});
+  // the bounds below were measured with flume's choices; the paper's own lose more of the
+  // paddle's wave in generation at this resolution (exact paddle: -6.8 % and -8.3 % of H)
+  test::use_flume_choices(desc);
   const Model m = compile(desc);
   State<double> s = make_state<double>(m);
   Solver<double> solver(m, s);

@@ -41,22 +41,33 @@ std::string report_head(const ValidateOptions& opt, const std::string& date, int
   return md;
 }
 
-std::string fidelity() {
-  return R"(
+std::string fidelity(const std::string& measured) {
+  std::string md = R"(
 ## Fidelity
 
-Where `scheme = "paper"` departs from what Ren et al. (2025) state, why, and the key that
-switches it back. Rows without a key cannot be switched back yet.
+`scheme = "paper"` is Ren et al. (2025) wherever the paper states a choice. Where flume offers
+another, it is a named key (the `apic` scheme's default), listed here with why and what it
+changes. `paper` keeps one departure by default: the contact guard (row 6), because without it
+points end inside walls, which the paper's model does not address.
 
-| # | the paper | flume's `paper` | why | switch back | what changes (measured) |
+| # | the paper | `paper` (default) | flume's choice, its key | why | default in `apic` |
 |---|---|---|---|---|---|
-| 1 | Eq. 16: pure FLIP velocity update | FLIP 0.999, PIC 0.001 | damps point-scale noise that pure FLIP gathers over 10^5 acoustic steps | `solver{ flip = 1 }` | placed wave, dx 0.02 m, 13 m of flume: height loss -0.34 % H per m either way; crest scatter 0.82 % H instead of 0.57 % (an earlier flume, `flat_flume.lua --set incident=wave --set dx=0.02`; not rerun by this report) |
-| 2 | Eq. 30: dt = kappa min(h_s / Cs, sqrt(m / k_n)), h_s the point spacing | h_s = the cell dx; Cs of the most compressed point plus the flow speed (Monaghan 1992); a velocity CFL 0.3 on the fastest point | the cell is the length the grid resolves; compressed water carries sound faster | none (`solver{ courant = 0.2 }` gives the spacing's step at 4 points per cell) | the same run with courant 0.2: -0.37 % H per m instead of -0.34 %, 2.4 times the cost (not rerun by this report) |
-| 3 | contact forces (Eqs. 28-29) enter P2G as the point's external force, spread with its shape functions | the point's weights times the linear hat at the traction point, renormalised | the force goes to the nodes at the water's boundary that hold the point's mass, so no light node is overloaded | none | not measured |
-| 4 | Eq. 5: the piston's explicit KdV trajectory | the shipped scenes drive Goring's (1978) implicit trajectory (`theory = "goring"`) | the implicit form is Goring's flux condition itself (the paddle moves with the wave's depth-mean velocity); the explicit one approximates it | `solitary{ theory = "kdv" }`, `--set theory=kdv`, `flume validate --paddle kdv` | see the flat flume's piston rows with `--paddle kdv` |
-| 5 | Table 2's k_n, g_n, g_t in 2D | a point feels k_n delta / thickness, thickness one cell (`contact{ thickness = dx }`) | 2D forces per metre of width: the constants act on a slab one cell thick | `contact{ thickness = ... }` | |
-| 6 | the spring-dashpot contact alone (Eqs. 28-29) | a guard after G2P puts a point that got inside a body's surface back on it, its inward velocity removed and given to the body | the spring stops a point within v / sqrt(k/m), about its whole reach for a fast surge at dx 0.02 m: points ended inside walls | `contact{ guard = false }` (or per body) | run-up and force of runup_wall.lua unchanged to the last digit; the coarse dam break leaks 47 points without it, none with it |
+| 1 | Eq. 16: pure FLIP velocity update | flip = 1 | a 0.1 % PIC share, `solver{ flip = 0.999 }` | damps point-scale noise that pure FLIP gathers over 10^5 acoustic steps | APIC transfer (0.999 with `transfer = "flip"`) |
+| 2 | Eq. 30: dt = kappa min(h_s / Cs, sqrt(m / k_n)), h_s the point spacing | h_s = point spacing | the cell, `solver{ step_length = "cell" }` | the cell is the length the grid resolves: half the steps at 4 points per cell, a third at 9 | cell |
+| 3 | Eq. 30's Cs: the sound speed of water at rest | Cs | on the most compressed point plus the flow speed (Monaghan 1992), `solver{ step_sound = "local" }` | compressed water carries sound faster, c = Cs (rho/rho0)^3 | local |
+| 4 | Eqs. 28-29's contact force enters P2G as the point's external force, spread with its shape functions | shape functions | the point's weights times the linear hat at the traction point, renormalised, `contact{ spread = "surface" }` | the force goes to the nodes at the water's boundary that hold the point's mass, so no light node is overloaded | surface |
+| 5 | Table 2's k_n, g_n, g_t (3D constants) | a point feels k_n delta / thickness, thickness one cell | `contact{ thickness = ... }` | 2D forces per metre of width: the constants act on a slab one cell thick (the paper does not say how it made them 2D) | the same |
+| 6 | the spring-dashpot contact alone | the guard is on: after G2P a point inside a body's surface is put back on it, its inward velocity removed and given to the body | `contact{ guard = false }` is the paper's spring alone | the spring stops a point within v / sqrt(k/m), about its whole reach for a fast surge at dx 0.02 m: a coarse dam break ends 47 points inside the wall without it | on |
+| 7 | Eq. 5: the piston's explicit KdV trajectory | a scene's choice: the shipped scenes drive Goring's (1978) implicit trajectory | `solitary{ theory = "kdv" }` is Eq. 5 (`--set theory=kdv`, `flume validate --paddle kdv`) | the implicit form is Goring's flux condition itself (the paddle moves with the wave's depth-mean velocity); the explicit one approximates it | the same |
+
+The paper is silent on a velocity limit; every weakly compressible scheme also keeps dt <= cfl dx
+/ max|v| (`solver{ cfl = 0.3 }`), which binds only in fast surges.
+
 )";
+  md += measured.empty()
+            ? "What each switch changes is measured by the runup case (`flume validate runup`).\n"
+            : measured;
+  return md;
 }
 
 std::string report_totals(double total_s, int runs_failed,

@@ -13,7 +13,8 @@ namespace flume::app::text {
 
 std::string report_head(const ValidateOptions& opt, const std::string& date, int threads);
 // Where the `paper` scheme departs from what Ren et al. state, and the key that switches it back.
-std::string fidelity();
+// The fidelity table; `measured`: the runup case's runs of each switch (empty: not run).
+std::string fidelity(const std::string& measured);
 std::string report_totals(double total_s, int runs_failed,
                           const std::vector<std::string>& failed_criteria);
 

@@ -249,7 +249,7 @@ int validate(const ValidateOptions& opt) {
     write_file_atomic(v.report / "validation.md",
                       v.md);  // a partial report survives an interruption
   }
-  v.md += text::fidelity();
+  v.md += text::fidelity(v.fidelity_md);
   v.md += text::report_totals(v.total_s, v.runs_failed, v.failed_criteria);
   write_file_atomic(v.report / "validation.md", v.md);
   json::Value js = v.results;

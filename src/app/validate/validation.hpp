@@ -80,6 +80,8 @@ class Validation {
   // the run-up sweeps (validate/wall.cpp) by scheme, made once for the runup and impact cases
   std::map<std::string, std::vector<WallRun>> piston_sweep;  // the piston's
   std::map<std::string, std::vector<WallRun>> wave_sweep;    // the exact wave placed in the water
+  // the fidelity switches' measured run-up (validate/fidelity.cpp), for text::fidelity
+  std::string fidelity_md;
 
   // Runs `scene` (in the scene folder) with `sets` into out/runs/<name>/default/ (through the
   // study runner, as run_variants).
@@ -132,5 +134,7 @@ void case_runup(Validation& v);
 void case_impact(Validation& v);
 void case_slope(Validation& v);
 void case_dam_break(Validation& v);
+// The runup case's runs of `paper` with each fidelity switch (validate/fidelity.cpp).
+void fidelity_runs(Validation& v);
 
 }  // namespace flume::app

@@ -384,6 +384,7 @@ void case_runup(Validation& v) {
                   su_mirie(0.3), [](const Run& r) {
                     return r.summary.at("runup").at(0).at("runup_max_over_d").get<double>();
                   }));
+  fidelity_runs(v);
 }
 
 void case_impact(Validation& v) {
