@@ -1,5 +1,6 @@
-// The run loop: scene -> model -> state, then steps, probes, frames and snapshots at every
-// output time, and summary.json at the end (or when the run fails).
+// The run loop: scene -> model -> state, then steps (each followed by the probes' sense(), which
+// reads the coupler's contact report), probes, frames and snapshots at every output time, and
+// summary.json at the end (or when the run fails).
 #include "app/run.hpp"
 
 #include "app/calibrate.hpp"
@@ -450,6 +451,7 @@ void Runner<T>::step_loop(std::string& status, std::string& message) {
     const auto t0 = clock_type::now();
     solver_.step();
     step_s_ += seconds_since(t0);
+    probes_.sense(s_);  // every step: a run-up peak between output times counts
     if (!opt_.quiet) progress.update(s_.t, s_.step, points);
     if (opt_.signal_at_step > 0 && s_.step == opt_.signal_at_step) std::raise(opt_.signal);
     if (s_.t >= std::min(next_, t_end) - 1e-9 * every) {

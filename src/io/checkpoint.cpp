@@ -158,7 +158,9 @@ Sections decode_checkpoint(const std::string& bytes, const std::string& what) {
   const std::uint32_t format = pre.get<std::uint32_t>();
   if (format != kCheckpointFormat)
     throw Error(what + ": checkpoint format " + std::to_string(format) + ", this flume reads " +
-                std::to_string(kCheckpointFormat));
+                std::to_string(kCheckpointFormat) + " (written by " +
+                (format < kCheckpointFormat ? "an older" : "a newer") +
+                " flume: resume it with the flume that wrote it, or run again)");
   const std::uint64_t n = pre.get<std::uint64_t>(), sum = pre.get<std::uint64_t>();
   if (bytes.size() - kPreamble != n)
     throw Error(what + ": truncated or damaged (" + std::to_string(bytes.size() - kPreamble) +

@@ -29,7 +29,8 @@
 
 namespace flume {
 
-inline constexpr std::uint32_t kCheckpointFormat = 1;
+// 2: the run-up maxima moved from "solver" to "probes" (the probes sense them after every step)
+inline constexpr std::uint32_t kCheckpointFormat = 2;
 
 // What a checkpoint must agree on with the run that resumes it.
 struct CheckpointHeader {

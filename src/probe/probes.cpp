@@ -49,6 +49,8 @@ Probes<T>::Probes(const Model& model) : model_(model), bodies_(model), pressures
   for (const RunupDef& r : d.runups) runup_body_.push_back(model.body_index(r.body));
   runup_max_.assign(d.runups.size(), -std::numeric_limits<double>::infinity());
   runup_max_t_.assign(d.runups.size(), kNaN);
+  top_max_.assign(d.runups.size(), -std::numeric_limits<double>::infinity());
+  top_max_t_.assign(d.runups.size(), kNaN);
   froude_max_.assign(d.control_volumes.size(), 0);
   froude_max_t_.assign(d.control_volumes.size(), kNaN);
   front_last_.assign(d.fronts.size(), kNaN);
@@ -92,8 +94,9 @@ void Probes<T>::save(ByteWriter& w) const {
   });
   w.put(std::uint64_t(force_hist_.size()));
   for (const auto& h : force_hist_) w.put_vector(h);
-  for (const auto* v : {&last_eta_, &eta_max_, &eta_max_t_, &runup_max_, &runup_max_t_, &force_max_,
-                        &force_max_t_, &froude_max_, &froude_max_t_, &front_last_})
+  for (const auto* v :
+       {&last_eta_, &eta_max_, &eta_max_t_, &runup_max_, &runup_max_t_, &top_max_, &top_max_t_,
+        &force_max_, &force_max_t_, &froude_max_, &froude_max_t_, &front_last_})
     w.put_vector(*v);
   bodies_.save(w);
   pressures_.save(w);
@@ -112,8 +115,9 @@ void Probes<T>::resume(const std::filesystem::path& dir, ByteReader& r) {
     r.get_vector(v);
     if (v.size() != n) r.fail("another number of sensors");
   };
-  for (auto* v : {&last_eta_, &eta_max_, &eta_max_t_, &runup_max_, &runup_max_t_, &force_max_,
-                  &force_max_t_, &froude_max_, &froude_max_t_, &front_last_})
+  for (auto* v :
+       {&last_eta_, &eta_max_, &eta_max_t_, &runup_max_, &runup_max_t_, &top_max_, &top_max_t_,
+        &force_max_, &force_max_t_, &froude_max_, &froude_max_t_, &front_last_})
     get(*v);
   std::size_t k = 0;
   each_series(*this, [&](SeriesFile& f, const char* name, bool used) {
@@ -122,6 +126,14 @@ void Probes<T>::resume(const std::filesystem::path& dir, ByteReader& r) {
   });
   bodies_.resume(dir, r);
   pressures_.resume(dir, r);
+}
+
+template <class T>
+void Probes<T>::sense(const State<T>& s) {
+  for (std::size_t r = 0; r < runup_body_.size(); ++r) {
+    const double top = s.loads[std::size_t(runup_body_[r])].top;  // NaN when nothing touches
+    if (top > top_max_[r]) top_max_[r] = top, top_max_t_[r] = s.loads_t;
+  }
 }
 
 template <class T>
@@ -168,10 +180,9 @@ void Probes<T>::record(const State<T>& s) {
     const couple::BodyContact& c = s.loads[std::size_t(runup_body_[r])];
     const double elev = std::isfinite(c.top) ? c.top - still : kNaN;
     if (std::isfinite(elev) && elev > runup_max_[r]) runup_max_[r] = elev, runup_max_t_[r] = s.t;
-    // the solver tracks the highest water at every step: the run's maximum is that
-    const std::size_t b = std::size_t(runup_body_[r]);
-    if (b < s.top_max.size() && s.top_max[b] - still > runup_max_[r])
-      runup_max_[r] = s.top_max[b] - still, runup_max_t_[r] = s.top_max_t[b];
+    // sense() saw the highest water at every step: the run's maximum is that
+    if (top_max_[r] - still > runup_max_[r])
+      runup_max_[r] = top_max_[r] - still, runup_max_t_[r] = top_max_t_[r];
     runup_.append_line(t + "," + d.runups[r].body + "," + num(elev));
   }
 

@@ -5,6 +5,7 @@
 //   forces.csv          t, body, Fx, Fy, M: coupling force on the body [N/m] (Fy vertical) and
 //                       its moment [N m/m] about the sensor's point
 //   runup.csv           t, body, elevation: highest water touching the body above still water [m]
+//                       (summary.json's runup_max: the highest over every step, see sense())
 //   control_volumes.csv t, cv, points, volume, mean_speed, depth, froude
 //   fronts.csv          t, front, x: the farthest water within a band above the bed [m]
 //   bodies.csv          t, body, x, z, angle, u, w, omega, Fx, Fz, M: every body that moves
@@ -58,6 +59,10 @@ class Probes {
   // After a restart: reads what save() wrote and reopens the series in `dir`, each cut to the
   // length it had at the checkpoint, so the rows after it are dropped and written again.
   void resume(const std::filesystem::path& dir, ByteReader& r);
+  // After every step: what the coupler reported (the state's loads, at State::loads_t) into
+  // the extremes that must not miss a peak between output times: the highest water on each
+  // run-up sensor's body. The solver only computes the loads; the sensing is here.
+  void sense(const State<T>& s);
   // One row of every series at the state's time. The state's loads must be current (the
   // solver's sense()).
   void record(const State<T>& s);
@@ -67,6 +72,9 @@ class Probes {
   // for frames: force history per sensor, the latest gauge elevations
   const std::vector<std::vector<ForceSample>>& force_history() const { return force_hist_; }
   const std::vector<double>& gauge_eta() const { return last_eta_; }
+  // per run-up sensor, the highest water touching its body over the steps sensed so far [m
+  // above the bed] (-inf before any)
+  const std::vector<double>& runup_top_max() const { return top_max_; }
   // extremes over the run, for summary.json
   json::Value summary() const;
 
@@ -83,6 +91,7 @@ class Probes {
   // extremes
   std::vector<double> eta_max_, eta_max_t_;
   std::vector<double> runup_max_, runup_max_t_;
+  std::vector<double> top_max_, top_max_t_;  // [m], [s] per run-up sensor, every step (sense())
   std::vector<double> force_max_, force_max_t_;
   std::vector<double> froude_max_, froude_max_t_;
   std::vector<double> front_last_;

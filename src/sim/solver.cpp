@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
@@ -117,11 +116,7 @@ void Solver<T>::step() {
   s_.leaks_step = 0;
   for (const couple::BodyContact& c : s_.loads) s_.leaks_step += c.leaks;
   s_.leaks += s_.leaks_step;
-  // run-up extremes every step, not only at output times
-  s_.top_max.resize(s_.loads.size(), -std::numeric_limits<double>::infinity());
-  s_.top_max_t.resize(s_.loads.size(), 0);
-  for (std::size_t b = 0; b < s_.loads.size(); ++b)
-    if (s_.loads[b].top > s_.top_max[b]) s_.top_max[b] = s_.loads[b].top, s_.top_max_t[b] = s_.t;
+  // the loads (forces, run-up, contacts) at t stay in the state for the probes after the step
   lap(Phase::contacts);
   // 4. P2G: mass, momentum, internal force; the contact forces as external point forces
   mpm.p2g(dt);
@@ -156,9 +151,7 @@ void Solver<T>::step_projection() {
   const double dt = s_.dt;
   PhaseClock lap(profile_);
   flow::Projection<T>& flow = s_.flow;
-  // 0. (the points are sorted at the end of each step, for its sensing, and in prime())
-  s_.top_max.resize(s_.loads.size(), -std::numeric_limits<double>::infinity());
-  s_.top_max_t.resize(s_.loads.size(), 0);
+  // 0. (the points are sorted at the end of each step, for its contacts, and in prime())
   // 1. kinematic drivers, then the bodies as solid faces at their pose and velocity at t
   drive_bodies();
   flow.solids(s_.world.bodies());
@@ -179,7 +172,8 @@ void Solver<T>::step_projection() {
   s_.t += dt;
   ++s_.step;
   ++profile_.steps;
-  // 6. run-up and contact sensing at the new positions (the bodies' poses at t + dt), sorted
+  // 6. the contacts at the new positions (the bodies' poses at t + dt), sorted; the probes read
+  // the run-up and forces from these loads after the step
   s_.mpm.bin();
   lap(Phase::sort);
   drive_bodies();
@@ -187,8 +181,6 @@ void Solver<T>::step_projection() {
   s_.leaks_step = 0;
   for (const couple::BodyContact& c : s_.loads) s_.leaks_step += c.leaks;
   s_.leaks += s_.leaks_step;
-  for (std::size_t b = 0; b < s_.loads.size(); ++b)
-    if (s_.loads[b].top > s_.top_max[b]) s_.top_max[b] = s_.loads[b].top, s_.top_max_t[b] = s_.t;
   lap(Phase::contacts);
   // 7. health checks and the next time step
   check_health();
@@ -275,6 +267,7 @@ void Solver<T>::contacts() {
   s_.world.clear_forces();
   coupler_.compute(s_.mpm, s_.world.bodies(), s_.contact, s_.point_forces, s_.loads,
                    track_contacts_ ? &s_.in_contact : nullptr);
+  s_.loads_t = s_.t;
   if (model_.projection) {
     // incompressible water loads the bodies through its pressure, not through contact springs;
     // the contact search still gives the run-up, the wet points and the leak count

@@ -25,11 +25,11 @@ struct State {
   dem::World world;
   std::vector<couple::ContactParams> contact;  // per body
   std::vector<couple::BodyContact> loads;      // per body, this step
-  std::vector<mpm::PointForce> point_forces;   // coupling forces on points, this step
-  std::vector<std::uint8_t> in_contact;        // per point, this step (for output colouring)
-  std::vector<double> top_max, top_max_t;  // [m], [s] highest touching water per body, every step
-  long long leaks = 0;                     // points found inside a body's core, over the run
-  long long leaks_step = 0;                // ... in the last step
+  double loads_t = 0;  // [s] the time the loads describe (the positions and poses they saw)
+  std::vector<mpm::PointForce> point_forces;  // coupling forces on points, this step
+  std::vector<std::uint8_t> in_contact;       // per point, this step (for output colouring)
+  long long leaks = 0;                        // points found inside a body's core, over the run
+  long long leaks_step = 0;                   // ... in the last step
 
   double max_speed_seen = 0;  // [m/s]
   bool warned_speed = false;
@@ -52,9 +52,10 @@ extern template State<float> make_state<float>(const Model&);
 extern template State<double> make_state<double>(const Model&);
 
 // Restart files (io/checkpoint.hpp): the state as sections "time" (t, step, dt), "mpm" (the
-// points in memory order and the engine's step count), "bodies" and "solver" (run-up maxima,
-// leak counts, the speed warning). What a step recomputes before it reads it (grid, contacts,
-// loads) is not saved. load_state takes a state made by make_state for the same model.
+// points in memory order and the engine's step count), "bodies" and "solver" (leak counts, the
+// speed warning). What the sensors make of the loads (run-up maxima) is the probes' own section.
+// What a step recomputes before it reads it (grid, contacts, loads) is not saved. load_state takes
+// a state made by make_state for the same model.
 template <class T>
 void save_state(const State<T>& s, Sections& out);
 template <class T>

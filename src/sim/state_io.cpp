@@ -23,7 +23,6 @@ void save_state(const State<T>& s, Sections& out) {
   }
   {
     ByteWriter w;
-    w.put_vector(s.top_max), w.put_vector(s.top_max_t);
     w.put(s.leaks), w.put(s.leaks_step);
     w.put(s.max_speed_seen), w.put(std::uint8_t(s.warned_speed));
     out.add("solver", w.take());
@@ -61,7 +60,6 @@ void load_state(State<T>& s, const Sections& in) {
   }
   {
     ByteReader r = in.reader("solver");
-    r.get_vector(s.top_max), r.get_vector(s.top_max_t);
     r.get(s.leaks), r.get(s.leaks_step), r.get(s.max_speed_seen);
     s.warned_speed = r.get<std::uint8_t>() != 0;
     r.finish();

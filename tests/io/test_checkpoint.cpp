@@ -99,10 +99,16 @@ TEST_CASE("every flipped byte and every truncation of a checkpoint is refused") 
   CHECK_THROWS_WITH_AS(decode_checkpoint(bad, "x.ckpt"), doctest::Contains("damaged"), Error);
   CHECK_THROWS_WITH_AS(decode_checkpoint(good.substr(0, good.size() - 3), "x.ckpt"),
                        doctest::Contains("truncated"), Error);
+  // another format number (an older flume's, a newer one's) is refused by name
   bad = good;
-  bad[12] = 2;  // the format number
-  CHECK_THROWS_WITH_AS(decode_checkpoint(bad, "x.ckpt"),
-                       doctest::Contains("checkpoint format 2, this flume reads 1"), Error);
+  bad[12] = char(kCheckpointFormat - 1);
+  const std::string older = "checkpoint format " + std::to_string(kCheckpointFormat - 1) +
+                            ", this flume reads " + std::to_string(kCheckpointFormat) +
+                            " (written by an older flume";
+  CHECK_THROWS_WITH_AS(decode_checkpoint(bad, "x.ckpt"), doctest::Contains(older.c_str()), Error);
+  bad[12] = char(kCheckpointFormat + 1);
+  CHECK_THROWS_WITH_AS(decode_checkpoint(bad, "x.ckpt"), doctest::Contains("by a newer flume"),
+                       Error);
   // a reader never reads past its section
   ByteReader r(std::string_view("\x05\0\0\0\0\0\0\0ab", 10), "s");
   CHECK_THROWS_WITH_AS(r.get_string(), doctest::Contains("ends early"), Error);

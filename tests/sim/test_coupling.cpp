@@ -22,13 +22,14 @@ struct Runner {
   Model model;
   State<T> state;
   Solver<T> solver;
+  Probes<T> probes;  // sensing after every step, as `flume run` does (no series written)
   explicit Runner(const SceneDesc& d)
-      : model(compile(d)), state(make_state<T>(model)), solver(model, state) {
+      : model(compile(d)), state(make_state<T>(model)), solver(model, state), probes(model) {
     solver.prime();
   }
   void run_until(double t) {
     solver.set_stop(t);
-    while (state.t < t - 1e-12) solver.step();
+    while (state.t < t - 1e-12) solver.step(), probes.sense(state);
     solver.sense();
   }
 };
@@ -63,8 +64,9 @@ TEST_CASE("a generated wave runs up the seawall; no point passes the paddle or t
   d.output.until_t = 3.0;
   Runner<double> r(d);
   r.run_until(3.0);
-  const int wall = r.model.body_index("seawall");
-  const double R = (r.state.top_max[std::size_t(wall)] - 0.2) / 0.2;
+  REQUIRE(r.model.desc.runups.size() == 1);
+  REQUIRE(r.model.desc.runups[0].body == "seawall");
+  const double R = (r.probes.runup_top_max()[0] - 0.2) / 0.2;
   const double eps = 0.3, su_mirie = 2 * eps + eps * eps / 2 + 0.75 * eps * eps * eps;
   MESSAGE("run-up R/d = " << R << " (Su & Mirie " << su_mirie << ", deviation "
                           << 100 * (R - su_mirie) / su_mirie << " %); leaks " << r.state.leaks);
