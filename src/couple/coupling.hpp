@@ -49,7 +49,9 @@ struct ContactParams {
   bool guard = true;  // keep the points' centres out of the body (the guard above)
 };
 
-// What one body felt this step.
+// What one body felt this step: the coupler's contact report. The solver leaves it in the state
+// (State::loads, at State::loads_t); the sensors in src/probe read it (the run-up after every
+// step, Probes::sense; forces, pressures and bodies at output times).
 struct BodyContact {
   Vec2 force{0, 0};       // [N/m] sum of coupling forces on the body
   double torque = 0;      // [N m/m] about its centroid

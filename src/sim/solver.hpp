@@ -32,7 +32,9 @@ class Solver {
   Solver(const Model& model, State<T>& state);
 
   // Advances the state by state.dt and chooses the next dt. Throws NumericalError (exit 3)
-  // naming the step, time, point and phase when the state leaves its valid range.
+  // naming the step, time, point and phase when the state leaves its valid range. It senses
+  // nothing itself: the contacts it found (State::loads, at State::loads_t) are there for the
+  // probes after it (Probes::sense).
   void step();
 
   // Before the first step: sort the points, pose the bodies, find the contacts and fill the grid
