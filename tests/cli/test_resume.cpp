@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <string>
 #include <vector>
@@ -171,6 +172,41 @@ TEST_CASE(
   REQUIRE(r2.exit_code == 0);
   check_identical(tmp / "ref_apic", tmp / "twice");
   CHECK(summary(tmp / "twice").at("resumes").get<double>() == 2);
+}
+
+TEST_CASE("a run-up peak between output times, before the checkpoint, survives the resume") {
+  // the probes sense the run-up after every step and keep the highest in their checkpoint
+  // section; a checkpoint taken after the peak but before the output time that would report it
+  // must carry it, or the resumed run reports a lower run-up
+  TempDir tmp;
+  write_file(tmp / "splash.lua", kSplash);
+  const long long steps = reference(tmp, "paper");
+  const json::Value ref = summary(tmp / "ref_paper").at("runup").at(0);
+  const double t_peak = ref.at("t_runup_max").get<double>();
+  const double every = 0.01;  // the scene's output.every [s]
+  const double phase = t_peak / every - std::floor(t_peak / every);
+  CAPTURE(t_peak);
+  REQUIRE(phase > 0.01);  // not at an output time: only the per-step sensing sees it
+  REQUIRE(phase < 0.99);
+  // one checkpoint, 5 steps before the end (the splash peaks in its last output interval)
+  std::vector<std::string> args = {"run", "splash.lua", "--set", "scheme=paper", "--out", "run"};
+  args.insert(args.end(),
+              {"-q", "--threads", "1", "--checkpoint-steps", std::to_string(steps - 5)});
+  args.insert(args.end(), {"--test-signal", std::to_string(steps - 2) + ":kill"});
+  REQUIRE(run_flume(args, tmp.path(), passive()).signal == SIGKILL);
+  const Run r = run_flume({"run", "--resume", "run"}, tmp.path(), passive());
+  CAPTURE(describe(r));
+  REQUIRE(r.exit_code == 0);
+  const std::size_t at = r.err.find("resumed at t = ");
+  REQUIRE(at != std::string::npos);
+  const double t_ck = std::stod(r.err.substr(at + 15));
+  CAPTURE(t_ck);
+  // after the peak, before the output time that follows it
+  REQUIRE(t_ck > t_peak);
+  REQUIRE(t_ck < every * std::ceil(t_peak / every));
+  CHECK(json::dump(summary(tmp / "run").at("runup")) ==
+        json::dump(summary(tmp / "ref_paper").at("runup")));
+  CHECK(read_file(tmp / "run" / "runup.csv") == read_file(tmp / "ref_paper" / "runup.csv"));
 }
 
 TEST_CASE("a damaged newest checkpoint is refused and the one before it resumes the run") {
