@@ -69,9 +69,8 @@ TEST_CASE("a seawall holds still water with rho g d^2 / 2 and nothing leaks thro
 
 TEST_CASE("a generated wave runs up the seawall; no point passes the paddle or the wall") {
   // coarse (dx = 0.02 m, 10 cells over the depth): R/d within 10 % of Su & Mirie for H/d = 0.3
-  // with flume's choices; the paper's own (scheme paper's defaults) give -16.4 % here (measured),
-  // nearly all of it from spreading the contact forces with the shape functions (the fidelity
-  // table of flume validate)
+  // with flume's choices; the paper's own (scheme paper's defaults) give -16.4 % here (measured;
+  // flume validate's fidelity table splits such a loss into its causes)
   SceneDesc d = scene::load_scene(scene_path("seawall.lua"), {{"dx", "0.02"}, {"eps", "0.3"}});
   test::use_flume_choices(d);
   d.output.until_t = 3.0;
