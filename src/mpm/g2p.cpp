@@ -51,9 +51,10 @@ inline bool finite(T a) {
   return std::isfinite(a);
 }
 
-// What G2P reads and writes in one step: the step's constants and the point arrays.
+// What G2P reads and writes in one step: the grid, time step and point arrays (StepView) and
+// G2P's own constants and arrays.
 template <class T, class S, bool Apic>
-struct Gather {
+struct Gather : StepView<T, T> {
   using Row = simd::Row<T>;
   static constexpr int B = BlockGrid<T, 2>::B;
   static constexpr int SP = S::support;
@@ -62,21 +63,17 @@ struct Gather {
   static constexpr int TN = TW * TS;
 
   bool smooth;  // grid_j smoothing: the tile carries the nodal J
-  T h, inv_h, lp, dt;
-  T ox, oz;
   T flip, pic;  // FLIP fraction and 1 - it (Eq. 15)
   T relax;      // smoothing: the relaxation of a point's own J per step
   T mu;         // [Pa s] viscosity (Eq. 22)
-  bool tau;
-  T pB;  // rho0 Cs^2 / gamma [Pa] (Eq. 23)
+  T pB;         // rho0 Cs^2 / gamma [Pa] (Eq. 23)
   bool gamma7;
   T gamma;
   int src_vx, src_vz;  // grid fields of the new velocity
   int fsv;             // smoothing field or -1
-  T *X0, *X1, *V0, *V1, *C0, *C1, *C2, *C3, *tau0, *tau1, *tau2, *dJp, *pres, *vort;
+  T* vort;
   int* keys;
-  const std::uint32_t* order;
-  Row lanes, zero;
+  Row zero;
   KeyRange range;
 };
 
@@ -87,6 +84,22 @@ struct Transfer {
   T vx, vz;
   T L00, L01, L10, L11;
   T Jbar;
+};
+
+// A tile's new velocity summed over the stencil's rows into per-column sums: weighted by each
+// row's weight w_b (wv) and by its z part d_b (dv: w_b dz_b for APIC, dw_b for FLIP).
+template <class Row>
+struct VelocitySums {
+  Row wvx, dvx, wvz, dvz;
+
+  template <class T>
+  [[gnu::always_inline]] void add_row(Row wb, Row db, const T* tvx, const T* tvz, int r) {
+    const Row nvx = simd::load(tvx + r), nvz = simd::load(tvz + r);
+    wvx += wb * nvx;
+    dvx += db * nvx;
+    wvz += wb * nvz;
+    dvz += db * nvz;
+  }
 };
 
 // The transfer, summed over the stencil z first: each row of nodes is folded into per-column
@@ -111,20 +124,17 @@ template <class T, class S, class K>
   const Row dz = (simd::splat(T(gbz)) + c.lanes - fz) * h;
   const Row wzdz = wz * dz;
   const Row zero = c.zero;
-  Row ax = zero, axz = zero, az = zero, azz = zero, aj = zero;
+  VelocitySums<Row> a{zero, zero, zero, zero};
+  Row aj = zero;
   unroll<K::SP>([&](auto b) {
     const int r = row0 + b * K::TS;
-    const Row wb = simd::lane<b>(wz), db = simd::lane<b>(wzdz);
-    const Row nvx = simd::load(tvx + r), nvz = simd::load(tvz + r);
-    ax += wb * nvx;
-    axz += db * nvx;
-    az += wb * nvz;
-    azz += db * nvz;
+    const Row wb = simd::lane<b>(wz);
+    a.add_row(wb, simd::lane<b>(wzdz), tvx, tvz, r);
     if (c.smooth) aj += wb * simd::load(tj + r);
   });
   const Row wdx = wx * dx;
-  const Row s1 = simd::sum4(wx * ax, wx * az, wdx * ax, wx * axz);
-  const Row s2 = simd::sum4(wdx * az, wx * azz, wx * aj, zero);
+  const Row s1 = simd::sum4(wx * a.wvx, wx * a.wvz, wdx * a.wvx, wx * a.dvx);
+  const Row s2 = simd::sum4(wdx * a.wvz, wx * a.dvz, wx * aj, zero);
   const T kd = T(S::affine_scale) * inv_h * inv_h;
   Transfer<T> t{s1[0], s1[1], s1[2] * kd, s1[3] * kd, s2[0] * kd, s2[1] * kd, s2[2]};
   c.C0[i] = t.L00;
@@ -148,21 +158,18 @@ template <class T, class S, class K>
   const int gbz = S::rows(fz, c.inv_h, c.lp, wz, dwz);
   const int row0 = (gbz - nz0) * K::TS + (gbx - nx0);
   const Row zero = c.zero;
-  Row wvx = zero, gvx = zero, wvz = zero, gvz = zero, wdvx = zero, wdvz = zero, aj = zero;
+  VelocitySums<Row> a{zero, zero, zero, zero};
+  Row wdvx = zero, wdvz = zero, aj = zero;
   unroll<K::SP>([&](auto b) {
     const int r = row0 + b * K::TS;
-    const Row wb = simd::lane<b>(wz), db = simd::lane<b>(dwz);
-    const Row nvx = simd::load(tvx + r), nvz = simd::load(tvz + r);
-    wvx += wb * nvx;
-    gvx += db * nvx;
-    wvz += wb * nvz;
-    gvz += db * nvz;
+    const Row wb = simd::lane<b>(wz);
+    a.add_row(wb, simd::lane<b>(dwz), tvx, tvz, r);
     wdvx += wb * simd::load(tdx + r);
     wdvz += wb * simd::load(tdz + r);
     if (c.smooth) aj += wb * simd::load(tj + r);
   });
-  const Row s1 = simd::sum4(wx * wvx, wx * wvz, wx * wdvx, wx * wdvz);
-  const Row s2 = simd::sum4(dwx * wvx, wx * gvx, dwx * wvz, wx * gvz);
+  const Row s1 = simd::sum4(wx * a.wvx, wx * a.wvz, wx * wdvx, wx * wdvz);
+  const Row s2 = simd::sum4(dwx * a.wvx, wx * a.dvx, dwx * a.wvz, wx * a.dvz);
   Transfer<T> t{s1[0], s1[1], s2[0], s2[1], s2[2], s2[3], T(0)};
   const T dvx = s1[2], dvz = s1[3];
   if (c.smooth) t.Jbar = simd::sum4(wx * aj, zero, zero, zero)[0];
@@ -179,9 +186,9 @@ template <class T, class K>
 [[gnu::always_inline]] inline T update_point(const K& c, std::uint32_t i, const Transfer<T>& t) {
   // J_{n+1} = J_n (1 + tr d eps): as J - 1, dJ_{n+1} = dJ_n + J_n tr d eps
   const T tr = c.dt * (t.L00 + t.L11);
-  const T dJold = c.dJp[i];
+  const T dJold = c.dJ[i];
   const T dJnew = dJold + (T(1) + dJold) * tr;
-  c.dJp[i] = dJnew;
+  c.dJ[i] = dJnew;
   if (c.smooth) {
     // pressure from J projected through the grid (the nodal J interpolated back), advanced by
     // the point's own volume change: the point-scale J modes the grid cannot see stop producing
@@ -190,7 +197,7 @@ template <class T, class K>
     c.pres[i] = tait_pressure(target, c.pB, c.gamma7, c.gamma);
     // the point's own J relaxes towards it, so the modes the pressure no longer sees cannot
     // grow without bound
-    c.dJp[i] += c.relax * (target - c.dJp[i]);
+    c.dJ[i] += c.relax * (target - c.dJ[i]);
   } else {
     c.pres[i] = tait_pressure(dJnew, c.pB, c.gamma7, c.gamma);
   }
@@ -265,45 +272,23 @@ void Engine<T>::g2p_impl(double dt_d) {
   constexpr int TW = K::TW, TN = K::TN, TS = K::TS;
   K shared;
   K& c = shared;
+  c.bind(cfg_, dt_d, pts_, Apic, order_.data());
   c.range = KeyRange(grid_);
-  const bool tau = pts_.has_tau;
   c.smooth = f_sv_ >= 0;
   c.fsv = f_sv_;
-  c.h = T(cfg_.h);
-  c.inv_h = T(1) / c.h;
-  c.lp = T(cfg_.lp_cells);
-  c.dt = T(dt_d);
-  c.ox = T(cfg_.origin.x());
-  c.oz = T(cfg_.origin.y());
   c.flip = T(cfg_.flip);
   c.pic = T(1) - c.flip;
   // smoothing: a point's own J relaxes towards the projected J over ten acoustic crossings of a
   // cell (about 5 % per step at courant 0.5)
   c.relax = T(std::min(1.0, dt_d * cfg_.sound_speed / (10 * cfg_.h)));
   c.mu = T(cfg_.viscosity);
-  c.tau = tau;
   c.pB = pB_;
   c.gamma7 = gamma7_;
   c.gamma = T(cfg_.gamma);
   c.src_vx = Apic ? kPx : kFx;
   c.src_vz = Apic ? kPz : kFz;
-  c.X0 = pts_.x[0].data();
-  c.X1 = pts_.x[1].data();
-  c.V0 = pts_.v[0].data();
-  c.V1 = pts_.v[1].data();
-  c.C0 = Apic ? pts_.C[0].data() : nullptr;
-  c.C1 = Apic ? pts_.C[1].data() : nullptr;
-  c.C2 = Apic ? pts_.C[2].data() : nullptr;
-  c.C3 = Apic ? pts_.C[3].data() : nullptr;
-  c.tau0 = tau ? pts_.tau[0].data() : nullptr;
-  c.tau1 = tau ? pts_.tau[1].data() : nullptr;
-  c.tau2 = tau ? pts_.tau[2].data() : nullptr;
-  c.dJp = pts_.dJ.data();
-  c.pres = pts_.pressure.data();
   c.vort = pts_.vort.data();
   c.keys = keys_.data();
-  c.order = order_.data();
-  c.lanes = simd::iota<T>();
   c.zero = simd::splat(T(0));
   const int npb = int(pblocks_.size());
   bstats_.resize(std::size_t(npb));

@@ -7,6 +7,8 @@
 //   for_each_tile_part           the 2x2 blocks a per-block tile covers, and the row copies
 //                                between a tile and the grid (G2P gathers, P2G adds)
 //   unroll                       stencil rows unrolled with their row number as a constant
+//   StepView                     what both transfers take from the engine for a step: grid
+//                                spacing and origin, time step, the point arrays
 #pragma once
 
 #include <cstdint>
@@ -15,6 +17,7 @@
 
 #include "mpm/engine.hpp"
 #include "mpm/shape.hpp"
+#include "mpm/simd.hpp"
 
 namespace flume::mpm::kernel {
 
@@ -114,6 +117,48 @@ template <class T, int TW, int NX, class Tile, class Node, class Op>
     else
       for (int tx = 0; tx < NX; ++tx) op(tile[tz * TS + tx], block[tz * B + tx]);
 }
+
+// What P2G and G2P both read of one step: the grid's spacing and origin, the stencil's point
+// size, the time step and the point arrays as raw pointers (P = const T where the kernel only
+// reads them, T where it writes them), C only for APIC and tau only for viscous water (else
+// null). The kernels' own constants (Scatter, Gather) derive from it.
+template <class T, class P>
+struct StepView {
+  T h, inv_h;  // [m] node spacing, [1/m] its inverse
+  T lp;        // [cells] GIMP half-width of a point's domain
+  T dt;        // [s]
+  T ox, oz;    // [m] position of node (0, 0)
+  bool tau;    // the points carry a viscous stress
+  P *X0, *X1, *V0, *V1, *C0, *C1, *C2, *C3, *tau0, *tau1, *tau2, *dJ, *pres;
+  const std::uint32_t* order;  // point indices, block by block
+  simd::Row<T> lanes;          // {0, 1, 2, 3}
+
+  void bind(const EngineConfig& cfg, double dt_s, Particles<T, 2>& pts, bool apic,
+            const std::uint32_t* point_order) {
+    h = T(cfg.h);
+    inv_h = T(1) / h;
+    lp = T(cfg.lp_cells);
+    dt = T(dt_s);
+    ox = T(cfg.origin.x());
+    oz = T(cfg.origin.y());
+    tau = pts.has_tau;
+    X0 = pts.x[0].data();
+    X1 = pts.x[1].data();
+    V0 = pts.v[0].data();
+    V1 = pts.v[1].data();
+    C0 = apic ? pts.C[0].data() : nullptr;
+    C1 = apic ? pts.C[1].data() : nullptr;
+    C2 = apic ? pts.C[2].data() : nullptr;
+    C3 = apic ? pts.C[3].data() : nullptr;
+    tau0 = tau ? pts.tau[0].data() : nullptr;
+    tau1 = tau ? pts.tau[1].data() : nullptr;
+    tau2 = tau ? pts.tau[2].data() : nullptr;
+    dJ = pts.dJ.data();
+    pres = pts.pressure.data();
+    order = point_order;
+    lanes = simd::iota<T>();
+  }
+};
 
 // f(integral_constant<0>), ..., f(integral_constant<N - 1>): the stencil rows unrolled, each
 // with its row number as a constant (lane broadcasts need one)

@@ -26,9 +26,10 @@ namespace {
 
 using namespace kernel;
 
-// What P2G reads in one step: the step's constants and the point arrays.
+// What P2G reads in one step: the grid, time step and point arrays (StepView) and P2G's own
+// constants and arrays.
 template <class T, class S, bool Apic>
-struct Scatter {
+struct Scatter : StepView<T, const T> {
   using Row = simd::Row<T>;
   static constexpr int B = BlockGrid<T, 2>::B;
   static constexpr int SP = S::support;
@@ -39,19 +40,13 @@ struct Scatter {
   using Tile = T[kMaxFields][TN];
 
   int nf;
-  T h, inv_h, lp, dt;
-  T ox, oz;
   // the flume's walls in grid coordinates, and the band of points that get wall ghosts: those
   // whose mirror image reaches a node inside the walls (support/2 - 1 cells)
   T f_wall[4];
   T band;
   std::array<int, 4> wn;  // wall nodes (Engine::wall_node_)
-  bool tau;
-  int fsv;  // smoothing field or -1
-  const T *X0, *X1, *V0, *V1, *C0, *C1, *C2, *C3, *tau0, *tau1, *tau2;
-  const T *mass, *vol0, *dJ, *pres;
-  const std::uint32_t* order;
-  Row lanes;
+  int fsv;                // smoothing field or -1
+  const T *mass, *vol0;
 };
 
 template <class T>
@@ -260,40 +255,18 @@ void Engine<T>::p2g(double dt) {
 template <class T>
 template <class S, bool Apic>
 void Engine<T>::p2g_impl(double dt_d) {
-  const bool tau = pts_.has_tau;
   Scatter<T, S, Apic> c;
+  c.bind(cfg_, dt_d, pts_, Apic, order_.data());
   c.nf = nf_;
-  c.h = T(cfg_.h);
-  c.inv_h = T(1) / c.h;
-  c.lp = T(cfg_.lp_cells);
-  c.dt = T(dt_d);
-  c.ox = T(cfg_.origin.x());
-  c.oz = T(cfg_.origin.y());
   c.f_wall[0] = (T(cfg_.walls.x0) - c.ox) * c.inv_h;
   c.f_wall[1] = (T(cfg_.walls.x1) - c.ox) * c.inv_h;
   c.f_wall[2] = (T(cfg_.walls.z0) - c.oz) * c.inv_h;
   c.f_wall[3] = (T(cfg_.walls.z1) - c.oz) * c.inv_h;
   c.band = T(0.5) * T(S::support) - T(1);
   c.wn = wall_node_;
-  c.tau = tau;
   c.fsv = f_sv_;
-  c.X0 = pts_.x[0].data();
-  c.X1 = pts_.x[1].data();
-  c.V0 = pts_.v[0].data();
-  c.V1 = pts_.v[1].data();
-  c.C0 = Apic ? pts_.C[0].data() : nullptr;
-  c.C1 = Apic ? pts_.C[1].data() : nullptr;
-  c.C2 = Apic ? pts_.C[2].data() : nullptr;
-  c.C3 = Apic ? pts_.C[3].data() : nullptr;
-  c.tau0 = tau ? pts_.tau[0].data() : nullptr;
-  c.tau1 = tau ? pts_.tau[1].data() : nullptr;
-  c.tau2 = tau ? pts_.tau[2].data() : nullptr;
   c.mass = pts_.mass.data();
   c.vol0 = pts_.vol0.data();
-  c.dJ = pts_.dJ.data();
-  c.pres = pts_.pressure.data();
-  c.order = order_.data();
-  c.lanes = simd::iota<T>();
 
   // the four colours one after the other in one parallel region: blocks of one colour never
   // touch the same nodes, and the barrier between colours orders the sums at every node

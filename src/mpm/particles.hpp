@@ -63,15 +63,7 @@ struct Particles {
       for (std::size_t k = 0; k < n; ++k) dst[k] = src[o[k]];
       a.swap(scratch);
     };
-    for (auto& a : x) apply(a);
-    for (auto& a : v) apply(a);
-    for (auto& a : C) apply(a);
-    apply(mass);
-    apply(vol0);
-    apply(dJ);
-    apply(pressure);
-    for (auto& a : tau) apply(a);
-    apply(vort);
+    each_field(*this, apply);
   }
 
   // Restart files (io/checkpoint.hpp): every field in memory order, the optional ones with the
@@ -81,13 +73,13 @@ struct Particles {
     w.put(std::uint8_t(has_affine));
     w.put(std::uint8_t(has_tau));
     w.put(std::uint32_t(sizeof(T)));
-    each_field([&](const std::vector<T>& a) { w.put_vector(a); });
+    each_field(*this, [&](const std::vector<T>& a) { w.put_vector(a); });
   }
   void load(ByteReader& r) {
     has_affine = r.get<std::uint8_t>() != 0;
     has_tau = r.get<std::uint8_t>() != 0;
     if (r.get<std::uint32_t>() != sizeof(T)) r.fail("points of another precision");
-    each_field([&](std::vector<T>& a) { r.get_vector(a); });
+    each_field(*this, [&](std::vector<T>& a) { r.get_vector(a); });
     const std::size_t n = mass.size();
     bool ok = vol0.size() == n && dJ.size() == n && pressure.size() == n && vort.size() == n;
     for (int d = 0; d < D; ++d) ok = ok && x[d].size() == n && v[d].size() == n;
@@ -100,36 +92,21 @@ struct Particles {
   std::size_t bytes() const {
     std::size_t b = 0;
     auto add = [&](const std::vector<T>& a) { b += a.capacity() * sizeof(T); };
-    for (auto& a : x) add(a);
-    for (auto& a : v) add(a);
-    for (auto& a : C) add(a);
-    add(mass);
-    add(vol0);
-    add(dJ);
-    add(pressure);
-    for (auto& a : tau) add(a);
-    add(vort);
+    each_field(*this, add);
     return b;
   }
 
  private:
-  template <class F>
-  void each_field(F&& f) {
-    for (auto& a : x) f(a);
-    for (auto& a : v) f(a);
-    for (auto& a : C) f(a);
-    f(mass), f(vol0), f(dJ), f(pressure);
-    for (auto& a : tau) f(a);
-    f(vort);
-  }
-  template <class F>
-  void each_field(F&& f) const {
-    for (auto& a : x) f(a);
-    for (auto& a : v) f(a);
-    for (auto& a : C) f(a);
-    f(mass), f(vol0), f(dJ), f(pressure);
-    for (auto& a : tau) f(a);
-    f(vort);
+  // f(array) for every point array, in the order restart files hold them (an optional one that
+  // is not used is empty); Self: Particles or const Particles
+  template <class Self, class F>
+  static void each_field(Self& self, F&& f) {
+    for (auto& a : self.x) f(a);
+    for (auto& a : self.v) f(a);
+    for (auto& a : self.C) f(a);
+    f(self.mass), f(self.vol0), f(self.dJ), f(self.pressure);
+    for (auto& a : self.tau) f(a);
+    f(self.vort);
   }
 };
 
