@@ -6,38 +6,11 @@
 
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "core/segments.hpp"
 
 namespace flume::dem {
 
 namespace {
-
-double cross(const Vec2& a, const Vec2& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
-
-// twice the signed area of the triangle (a, b, c): > 0 when c lies left of a->b
-double orient(const Vec2& a, const Vec2& b, const Vec2& c) {
-  return cross(b - a, c - a);
-}
-
-// c is on the closed segment a-b, given that the three are collinear
-bool on_segment(const Vec2& a, const Vec2& b, const Vec2& c) {
-  return std::min(a.x(), b.x()) <= c.x() && c.x() <= std::max(a.x(), b.x()) &&
-         std::min(a.y(), b.y()) <= c.y() && c.y() <= std::max(a.y(), b.y());
-}
-
-// closed segments p1-p2 and q1-q2 share at least one point
-bool segments_meet(const Vec2& p1, const Vec2& p2, const Vec2& q1, const Vec2& q2) {
-  double d1 = orient(q1, q2, p1), d2 = orient(q1, q2, p2);
-  double d3 = orient(p1, p2, q1), d4 = orient(p1, p2, q2);
-  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
-    return true;
-  if (d1 == 0 && on_segment(q1, q2, p1)) return true;
-  if (d2 == 0 && on_segment(q1, q2, p2)) return true;
-  if (d3 == 0 && on_segment(p1, p2, q1)) return true;
-  if (d4 == 0 && on_segment(p1, p2, q2)) return true;
-  return false;
-}
 
 double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
   Vec2 e = b - a;
@@ -119,7 +92,7 @@ void check_simple(const std::vector<Vec2>& p, std::span<const Vec2> vertices, do
   for (int i = 0; i < n; ++i)
     for (int k = i + 2; k < n; ++k) {
       if (i == 0 && k == n - 1) continue;  // neighbours through the wrap-around
-      if (segments_meet(p[i], p[(i + 1) % n], p[k], p[(k + 1) % n]))
+      if (segments_touch(p[i], p[(i + 1) % n], p[k], p[(k + 1) % n]))
         fail("edges " + std::to_string(i) + " " + fmt(vertices[i]) + "-" +
              fmt(vertices[(i + 1) % n]) + " and " + std::to_string(k) + " " + fmt(vertices[k]) +
              "-" + fmt(vertices[(k + 1) % n]) +
@@ -206,7 +179,7 @@ bool offset_edges_clear(const Core& k) {
     for (int e = 0; e < n; ++e) {
       if (e == i || e == j || e == (i + n - 1) % n) continue;  // the edge and its neighbours
       const Vec2 &c = k.p[e], &d = k.p[(e + 1) % n];
-      const double dist = segments_meet(a, b, c, d) ? 0.0 : segment_distance(a, b, c, d);
+      const double dist = segments_touch(a, b, c, d) ? 0.0 : segment_distance(a, b, c, d);
       if (dist < r - tol) return false;
     }
   }

@@ -4,12 +4,10 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/segments.hpp"
+
 namespace flume::render {
 namespace {
-
-double cross(const Vec2& a, const Vec2& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
 
 // the polygon counter-clockwise, without repeated consecutive points
 std::vector<Vec2> ccw_clean(std::span<const Vec2> poly) {

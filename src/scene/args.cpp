@@ -4,6 +4,8 @@
 #include <cctype>
 #include <cmath>
 
+#include "core/segments.hpp"
+
 namespace flume::scene {
 
 // --- words ------------------------------------------------------------------------------------
@@ -210,30 +212,6 @@ std::vector<double> Args::number_or_list(const char* key, std::size_t max_items)
     return {check_number(key, *v, Range{.what = "a finite number"})};
   return list(key, "a number or a list of numbers", 1, max_items);
 }
-
-namespace {
-
-double cross(const Vec2& a, const Vec2& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
-double orient(const Vec2& a, const Vec2& b, const Vec2& c) {
-  return cross(b - a, c - a);
-}
-// c on segment ab, given that a, b, c are collinear
-bool on_segment(const Vec2& a, const Vec2& b, const Vec2& c) {
-  return std::min(a.x(), b.x()) <= c.x() && c.x() <= std::max(a.x(), b.x()) &&
-         std::min(a.y(), b.y()) <= c.y() && c.y() <= std::max(a.y(), b.y());
-}
-// closed segments ab and cd share a point
-bool segments_touch(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  double o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
-  if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))
-    return true;
-  return (o1 == 0 && on_segment(a, b, c)) || (o2 == 0 && on_segment(a, b, d)) ||
-         (o3 == 0 && on_segment(c, d, a)) || (o4 == 0 && on_segment(c, d, b));
-}
-
-}  // namespace
 
 std::vector<Vec2> Args::polygon(const char* key) const {
   const Value* v = get(key);
