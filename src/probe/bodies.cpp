@@ -19,15 +19,12 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
 template <class T>
-BodyTrack<T>::BodyTrack(const Model& model) : model_(model) {
+BodyTrack<T>::BodyTrack(const Model& model)
+    : SeriesProbe("bodies.csv", "t,body,x,z,angle,u,w,omega,Fx,Fz,M,Cx,Cz", "tracked bodies"),
+      model_(model) {
   for (std::size_t i = 0; i < model.bodies.size(); ++i)
     if (model.bodies[i].motion != Motion::fixed) bodies_.push_back(int(i));
   ext_.assign(bodies_.size(), Extremes{kNaN, kNaN, kNaN, 0, kNaN, 0, 0, 0, kNaN, kNaN, 0, 0});
-}
-
-template <class T>
-void BodyTrack<T>::open(const std::filesystem::path& dir) {
-  if (!empty()) file_.open(dir / "bodies.csv", "t,body,x,z,angle,u,w,omega,Fx,Fz,M,Cx,Cz");
 }
 
 template <class T>
@@ -42,9 +39,7 @@ void BodyTrack<T>::update(Extremes& e, double t, double x, double z, double spee
 }
 
 template <class T>
-void BodyTrack<T>::save(ByteWriter& w) const {
-  w.put(std::uint64_t(empty() ? 0 : file_.bytes()));
-  w.put(std::uint64_t(ext_.size()));
+void BodyTrack<T>::save_state(ByteWriter& w) const {
   for (const Extremes& e : ext_)
     for (double v : {e.x0, e.z0, e.z_max, e.t_z_max, e.x_far, e.t_x_far, e.speed_max, e.t_speed_max,
                      e.x_last, e.z_last, e.contact_max, e.t_contact_max})
@@ -52,14 +47,11 @@ void BodyTrack<T>::save(ByteWriter& w) const {
 }
 
 template <class T>
-void BodyTrack<T>::resume(const std::filesystem::path& dir, ByteReader& r) {
-  const auto bytes = r.get<std::uint64_t>();
-  if (r.get<std::uint64_t>() != ext_.size()) r.fail("another number of tracked bodies");
+void BodyTrack<T>::load_state(ByteReader& r) {
   for (Extremes& e : ext_)
     for (double* v : {&e.x0, &e.z0, &e.z_max, &e.t_z_max, &e.x_far, &e.t_x_far, &e.speed_max,
                       &e.t_speed_max, &e.x_last, &e.z_last, &e.contact_max, &e.t_contact_max})
       *v = r.get<double>();
-  if (!empty()) file_.reopen_at(dir / "bodies.csv", bytes);
 }
 
 template <class T>

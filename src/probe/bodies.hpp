@@ -16,31 +16,22 @@
 // start along x, fastest, the largest body contact force) go to summary.json under "bodies".
 #pragma once
 
-#include <filesystem>
+#include <cstddef>
 #include <vector>
 
-#include "core/atomic_file.hpp"
 #include "core/binary.hpp"
 #include "core/json.hpp"
+#include "probe/series_probe.hpp"
 #include "sim/state.hpp"
 
 namespace flume {
 
 template <class T>
-class BodyTrack {
+class BodyTrack : public SeriesProbe {
  public:
   explicit BodyTrack(const Model& model);
-  bool empty() const { return bodies_.empty(); }
-
-  void open(const std::filesystem::path& dir);
-  // checkpoints: the file's length and the extremes; resume() cuts bodies.csv back to the
-  // saved length and continues it
-  void save(ByteWriter& w) const;
-  void resume(const std::filesystem::path& dir, ByteReader& r);
   // one row per tracked body; the state's loads and body forces must be current (sense())
   void record(const State<T>& s);
-  void flush() { file_.flush(); }
-  void close() { file_.close(); }
   json::Value summary() const;
 
  private:
@@ -53,9 +44,12 @@ class BodyTrack {
     double contact_max = 0, t_contact_max = 0;  // [N/m] largest |C|
   };
   void update(Extremes& e, double t, double x, double z, double speed, double contact) const;
+  // checkpoints: the extremes
+  std::size_t items() const override { return bodies_.size(); }
+  void save_state(ByteWriter& w) const override;
+  void load_state(ByteReader& r) override;
 
   const Model& model_;
-  SeriesFile file_;
   std::vector<int> bodies_;  // indices into Model::bodies
   std::vector<Extremes> ext_;
 };

@@ -30,7 +30,8 @@ double face_x(const dem::PosedShape& shape, double z, int side) {
 }
 
 template <class T>
-PressureSensors<T>::PressureSensors(const Model& model) : model_(model) {
+PressureSensors<T>::PressureSensors(const Model& model)
+    : SeriesProbe("pressures.csv", "t,sensor,x,z,p", "pressure sensors"), model_(model) {
   for (const PressureDef& p : model.desc.pressures) {
     const double D = p.diameter ? *p.diameter : model.dx;
     for (std::size_t k = 0; k < p.z.size(); ++k)
@@ -41,23 +42,13 @@ PressureSensors<T>::PressureSensors(const Model& model) : model_(model) {
 }
 
 template <class T>
-void PressureSensors<T>::open(const std::filesystem::path& dir) {
-  if (!empty()) file_.open(dir / "pressures.csv", "t,sensor,x,z,p");
-}
-
-template <class T>
-void PressureSensors<T>::save(ByteWriter& w) const {
-  w.put(std::uint64_t(empty() ? 0 : file_.bytes()));
-  w.put(std::uint64_t(sensors_.size()));
+void PressureSensors<T>::save_state(ByteWriter& w) const {
   for (const Sensor& k : sensors_) w.put(k.p_max), w.put(k.t_max);
 }
 
 template <class T>
-void PressureSensors<T>::resume(const std::filesystem::path& dir, ByteReader& r) {
-  const auto bytes = r.get<std::uint64_t>();
-  if (r.get<std::uint64_t>() != sensors_.size()) r.fail("another number of pressure sensors");
+void PressureSensors<T>::load_state(ByteReader& r) {
   for (Sensor& k : sensors_) k.p_max = r.get<double>(), k.t_max = r.get<double>();
-  if (!empty()) file_.reopen_at(dir / "pressures.csv", bytes);
 }
 
 template <class T>

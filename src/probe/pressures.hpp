@@ -16,13 +16,13 @@
 // and its time.
 #pragma once
 
-#include <filesystem>
+#include <cstddef>
 #include <string>
 #include <vector>
 
-#include "core/atomic_file.hpp"
 #include "core/binary.hpp"
 #include "core/json.hpp"
+#include "probe/series_probe.hpp"
 #include "sim/state.hpp"
 
 namespace flume {
@@ -32,20 +32,12 @@ namespace flume {
 double face_x(const dem::PosedShape& shape, double z, int side);
 
 template <class T>
-class PressureSensors {
+class PressureSensors : public SeriesProbe {
  public:
   explicit PressureSensors(const Model& model);
-  bool empty() const { return sensors_.empty(); }
-
-  void open(const std::filesystem::path& dir);
-  // checkpoints: the file's length and each sensor's peak
-  void save(ByteWriter& w) const;
-  void resume(const std::filesystem::path& dir, ByteReader& r);
   // one row per sensor; the state's loads and point forces (or, projection, its pressure) must
   // be current
   void record(const State<T>& s);
-  void flush() { file_.flush(); }
-  void close() { file_.close(); }
   json::Value summary() const;
 
  private:
@@ -58,9 +50,12 @@ class PressureSensors {
   };
   // [Pa] sensor k's reading now; x [m] where it sits
   double read(const State<T>& s, const Sensor& k, double& x) const;
+  // checkpoints: each sensor's peak
+  std::size_t items() const override { return sensors_.size(); }
+  void save_state(ByteWriter& w) const override;
+  void load_state(ByteReader& r) override;
 
   const Model& model_;
-  SeriesFile file_;
   std::vector<Sensor> sensors_;
 };
 
