@@ -8,7 +8,6 @@
 #include <omp.h>
 #include <sys/resource.h>
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -21,6 +20,7 @@
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/log.hpp"
+#include "core/signal_guard.hpp"
 #include "io/checkpoint.hpp"
 #include "io/vtk.hpp"
 #include "probe/probes.hpp"
@@ -34,11 +34,6 @@ namespace fs = std::filesystem;
 using clock_type = std::chrono::steady_clock;
 
 namespace {
-
-std::atomic<int> g_signal{0};
-extern "C" void on_signal(int sig) {
-  g_signal = sig;
-}
 
 double seconds_since(clock_type::time_point t0) {
   return std::chrono::duration<double>(clock_type::now() - t0).count();
@@ -457,11 +452,11 @@ void Runner<T>::step_loop(std::string& status, std::string& message) {
       emit();
       while (next_ <= s_.t + 1e-9 * every) next_ += every;
     }
-    if (g_signal != 0) {
+    if (SignalGuard::caught() != 0) {
       // the last checkpoint before exit, so `flume run --resume` continues from here
       if (every_s_ > 0 || every_steps_ > 0) checkpoint();
       status = "interrupted";
-      message = std::string("stopped by signal ") + std::to_string(int(g_signal)) +
+      message = std::string("stopped by signal ") + std::to_string(SignalGuard::caught()) +
                 " at t = " + format("%.4f", s_.t) + " s";
       break;
     }
@@ -485,13 +480,7 @@ RunResult Runner<T>::run() {
     throw;
   }
   std::string status = "ok", message;
-  g_signal = 0;
-  auto old_int = std::signal(SIGINT, on_signal);
-  auto old_term = std::signal(SIGTERM, on_signal);
-  auto restore_signals = [&] {
-    std::signal(SIGINT, old_int);
-    std::signal(SIGTERM, old_term);
-  };
+  SignalGuard signals;  // SIGINT/SIGTERM end the step loop with a checkpoint (step_loop)
   try {
     open_outputs();
     write_summary("running", "");
@@ -502,20 +491,20 @@ RunResult Runner<T>::run() {
     }
     step_loop(status, message);
   } catch (const NumericalError& e) {
-    restore_signals();
+    signals.restore();
     probes_.close();
     write_summary("numerical failure", e.what());
     throw;
   } catch (const Error& e) {
     // an output fault (a full or read-only disk): every file written before it is whole
-    restore_signals();
+    signals.restore();
     try {
       write_summary("failed", e.what());
     } catch (const Error&) {
     }
     throw;
   }
-  restore_signals();
+  signals.restore();
   probes_.close();
   if (renderer_ && opt_.video && frame_ > 0) {
     const render::VideoResult v = render::encode_video(

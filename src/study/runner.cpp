@@ -7,7 +7,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -17,6 +16,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/log.hpp"
+#include "core/signal_guard.hpp"
 
 namespace flume::study {
 
@@ -24,11 +24,6 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-
-std::atomic<int> g_signal{0};
-extern "C" void on_study_signal(int sig) {
-  g_signal = sig;
-}
 
 std::string read_all(const fs::path& p, std::size_t tail = 0) {
   std::ifstream in(p, std::ios::binary);
@@ -239,29 +234,6 @@ class StudyProgress {
   std::string last_;
 };
 
-// Catches SIGINT and SIGTERM into g_signal while it lives; the previous handlers come back.
-class SignalGuard {
- public:
-  SignalGuard() {
-    g_signal = 0;
-    struct sigaction sa {};
-    sa.sa_handler = on_study_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~SignalGuard() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  SignalGuard(const SignalGuard&) = delete;
-  SignalGuard& operator=(const SignalGuard&) = delete;
-
- private:
-  struct sigaction old_int_ {
-  }, old_term_{};
-};
-
 // Turns an ended child into its row and records it in variant.json.
 void finish_row(Row& r, const RunSpec& spec, const Variant& v, int wstatus, double wall_s,
                 const rusage& ru) {
@@ -290,11 +262,10 @@ void finish_row(Row& r, const RunSpec& spec, const Variant& v, int wstatus, doub
         std::holds_alternative<double>(s.second) ? json::Value(std::get<double>(s.second))
         : std::holds_alternative<bool>(s.second) ? json::Value(std::get<bool>(s.second))
                                                  : json::Value(std::get<std::string>(s.second));
-  const json::Value m = {{"variant", v.name},    {"key", variant_key(spec, v)},
-                         {"status", r.status},   {"exit_code", r.exit_code},
-                         {"message", r.message}, {"wall_s", r.wall_s},
-                         {"cpu_s", r.cpu_s},
-                         {"parameters", params}, {"version", FLUME_VERSION}};
+  const json::Value m = {
+      {"variant", v.name},        {"key", variant_key(spec, v)}, {"status", r.status},
+      {"exit_code", r.exit_code}, {"message", r.message},        {"wall_s", r.wall_s},
+      {"cpu_s", r.cpu_s},         {"parameters", params},        {"version", FLUME_VERSION}};
   write_file_atomic(dir / "variant.json", json::dump(m));
 }
 
@@ -322,7 +293,7 @@ std::vector<Row> Runner::run(const std::vector<Variant>& variants) {
     const double left = double(todo.size() - next + running.size());
     progress.show(done, running.size(), failed, avg * left / double(jobs_));
   };
-  while ((next < todo.size() || !running.empty()) && g_signal == 0) {
+  while ((next < todo.size() || !running.empty()) && SignalGuard::caught() == 0) {
     while (running.size() < std::size_t(jobs_) && next < todo.size()) {
       const std::size_t i = todo[next++];
       const fs::path dir = spec_.out / variants[i].name;
@@ -354,7 +325,7 @@ std::vector<Row> Runner::run(const std::vector<Variant>& variants) {
     if (changed) show();
     if (!running.empty()) usleep(50000);
   }
-  if (g_signal != 0) {
+  if (SignalGuard::caught() != 0) {
     // stopped: the running variants stop too (they write their summary) and rerun next time
     interrupted_ = true;
     for (const Child& c : running) kill(c.pid, SIGTERM);
