@@ -41,98 +41,116 @@ std::string order_text(const std::vector<const Rung*>& rs, const Ladder& l, doub
   return t;
 }
 
-}  // namespace
+// The points per cell of every ladder, beside its dx (ladder_dx).
+const std::vector<int> kLadderPpc = {4, 9};
 
-void Validation::convergence(const Ladder& l) {
-  if (!opt.ladders) return;
-  const std::vector<double> dxs = ladder_dx(opt);
-  const std::vector<int> ppcs = {4, 9};
-  // the runs: one study a scheme, its variants every dx and ppc
-  std::vector<std::vector<Run>> runs;
-  runs.reserve(opt.schemes.size());  // the rungs point at them
+// The ladder's runs (one study a scheme, its variants every dx and ppc) and each one's value,
+// in order scheme, ppc, dx. The rungs point into `runs`.
+std::vector<Rung> run_ladder(Validation& v, const Ladder& l, std::vector<std::vector<Run>>& runs) {
+  const std::vector<double> dxs = ladder_dx(v.opt);
+  runs.reserve(v.opt.schemes.size());  // the rungs point at them
   std::vector<Rung> rungs;
-  for (const std::string& scheme : opt.schemes) {
+  for (const std::string& scheme : v.opt.schemes) {
     Settings fixed = l.fixed;
     for (const auto& kv : scheme_settings(scheme)) fixed.push_back(kv);
     std::vector<Settings> given;
-    for (int ppc : ppcs)
+    for (int ppc : kLadderPpc)
       for (double dx : dxs) {
         given.push_back({{"dx", num(dx)}, {"ppc", std::to_string(ppc)}});
       }
-    runs.push_back(run_variants(l.scene, fixed, given, "convergence_" + l.name + "_" + scheme));
+    runs.push_back(v.run_variants(l.scene, fixed, given, "convergence_" + l.name + "_" + scheme));
     std::size_t i = 0;
-    for (int ppc : ppcs)
+    for (int ppc : kLadderPpc)
       for (double dx : dxs) {
         Rung r{scheme, dx, ppc, &runs.back()[i++]};
         if (r.run->ok) r.value = l.value(*r.run);
         rungs.push_back(r);
       }
   }
-  // the reference: given, or the finest run of the last scheme
-  double ref = l.reference_value;
-  std::string ref_text = l.reference;
-  if (!std::isfinite(ref) && !rungs.empty()) {
-    ref = rungs.back().value;
-    ref_text += " (" + rung_label(rungs.back()) + ": " + num(ref, 5) + ")";
-  }
-  std::vector<double> cost, err;
-  for (Rung& r : rungs) {
-    r.error = l.relative ? 100 * (r.value - ref) / std::abs(ref) : r.value - ref;
-    cost.push_back(r.run->ok ? r.run->wall_s : kNaN);
-    err.push_back(std::abs(r.error));
-  }
-  const std::vector<std::size_t> front = pareto_front(cost, err);
-  auto on_front = [&](std::size_t i) {
-    return std::find(front.begin(), front.end(), i) != front.end();
-  };
+  return rungs;
+}
 
-  md += "\nSpeed against error: " + l.quantity + " of " + l.scene;
-  for (const auto& [k, val] : l.fixed) md += " " + k + "=" + val;
-  md += ", error against " + ref_text + ", each run's wall time (one process a run, " +
-        (opt.threads > 0 ? std::to_string(opt.threads) + " threads" : std::string("all cores")) +
-        "):\n\n";
+// The rungs against the reference: each one's error, and the cost and |error| the Pareto front
+// and the cheapest runs are taken over.
+struct Scores {
+  double ref;
+  std::string ref_text;
+  std::vector<double> cost, err;   // [s] wall time (NaN: the run failed), |error|
+  std::vector<std::size_t> front;  // the rungs on the Pareto front
+  bool on_front(std::size_t i) const {
+    return std::find(front.begin(), front.end(), i) != front.end();
+  }
+};
+
+// The reference is the ladder's, or the finest run of the last scheme; sets each rung's error.
+Scores score(std::vector<Rung>& rungs, const Ladder& l) {
+  Scores sc{l.reference_value, l.reference, {}, {}, {}};
+  if (!std::isfinite(sc.ref) && !rungs.empty()) {
+    sc.ref = rungs.back().value;
+    sc.ref_text += " (" + rung_label(rungs.back()) + ": " + num(sc.ref, 5) + ")";
+  }
+  for (Rung& r : rungs) {
+    r.error = l.relative ? 100 * (r.value - sc.ref) / std::abs(sc.ref) : r.value - sc.ref;
+    sc.cost.push_back(r.run->ok ? r.run->wall_s : kNaN);
+    sc.err.push_back(std::abs(r.error));
+  }
+  sc.front = pareto_front(sc.cost, sc.err);
+  return sc;
+}
+
+// Every rung's value, error and cost: the report's table, and validate.json's "runs" in js.
+std::string rung_table(const std::vector<Rung>& rungs, const Scores& sc, const Ladder& l,
+                       json::Value& js) {
   std::vector<std::vector<std::string>> rows;
-  json::Value js = json::Value::array();
+  js = json::Value::array();
   for (std::size_t i = 0; i < rungs.size(); ++i) {
     const Rung& r = rungs[i];
     const Run& run = *r.run;
     rows.push_back({r.scheme, num(r.dx), std::to_string(r.ppc),
                     run.ok ? num(r.value, 5) : "failed: " + run.error, pct(r.error),
-                    num(cost[i], 4), run.cpu_s >= 0 ? num(run.cpu_s, 4) : "-",
+                    num(sc.cost[i], 4), run.cpu_s >= 0 ? num(run.cpu_s, 4) : "-",
                     run.ok ? num(run.summary.at("steps").get<double>(), 6) : "-",
                     run.ok ? num(run.summary.at("points").get<double>(), 6) : "-",
-                    on_front(i) ? "yes" : ""});
+                    sc.on_front(i) ? "yes" : ""});
     js.push_back({{"scheme", r.scheme},
                   {"dx", r.dx},
                   {"ppc", r.ppc},
                   {"ok", run.ok},
                   {"value", r.value},
                   {"error_pct", r.error},
-                  {"wall_s", cost[i]},
+                  {"wall_s", sc.cost[i]},
                   {"cpu_s", run.cpu_s},
-                  {"pareto", on_front(i)}});
+                  {"pareto", sc.on_front(i)}});
   }
-  md += md_table({"scheme", "dx [m]", "points per cell", l.quantity, "error", "wall [s]", "CPU [s]",
-                  "steps", "points", "Pareto front"},
-                 rows);
-  // the cheapest run for each error level
-  json::Value cheapest = json::Value::object();
-  md += "\nCheapest run within";
+  return md_table({"scheme", "dx [m]", "points per cell", l.quantity, "error", "wall [s]",
+                   "CPU [s]", "steps", "points", "Pareto front"},
+                  rows);
+}
+
+// "Cheapest run within 5 %: ...; 2 %: ...; 1 %: ...", and validate.json's "cheapest" in js.
+std::string cheapest_text(const std::vector<Rung>& rungs, const Scores& sc, json::Value& js) {
+  js = json::Value::object();
+  std::string md = "\nCheapest run within";
   for (double tol : {5.0, 2.0, 1.0}) {
-    const std::size_t i = cheapest_within(cost, err, tol);
+    const std::size_t i = cheapest_within(sc.cost, sc.err, tol);
     const std::string what = i == std::size_t(-1)
                                  ? "none of these runs"
-                                 : rung_label(rungs[i]) + " (" + num(cost[i], 3) + " s)";
+                                 : rung_label(rungs[i]) + " (" + num(sc.cost[i], 3) + " s)";
     md += tol == 5.0 ? " " : "; ";
     md += num(tol) + " %: " + what;
-    cheapest[num(tol) + "%"] =
+    js[num(tol) + "%"] =
         i == std::size_t(-1) ? json::Value(nullptr) : json::Value(rung_label(rungs[i]));
   }
-  md += ".";
-  // observed order per scheme and ppc (with three resolutions)
+  return md + ".";
+}
+
+// The observed order of convergence per scheme and ppc (those with three resolutions):
+// "paper 4 ppc: order p, limit q; ...", or "" with none.
+std::string orders_text(const std::vector<Rung>& rungs, const std::vector<std::string>& schemes,
+                        const Ladder& l, double ref) {
   std::string orders;
-  for (const std::string& scheme : opt.schemes)
-    for (int ppc : ppcs) {
+  for (const std::string& scheme : schemes)
+    for (int ppc : kLadderPpc) {
       std::vector<const Rung*> rs;
       for (const Rung& r : rungs)
         if (r.scheme == scheme && r.ppc == ppc) rs.push_back(&r);
@@ -144,35 +162,62 @@ void Validation::convergence(const Ladder& l) {
       orders += " ppc";
       orders += ": " + order_text(rs, l, ref);
     }
-  if (!orders.empty())
-    md += " Observed order of convergence in dx and Richardson limit: " + orders + ".";
-  md += "\n\n";
+  return orders;
+}
 
+// |error| against wall time, a line per scheme and ppc, and the Pareto front.
+Figure speed_figure(const std::vector<Rung>& rungs, const Scores& sc,
+                    const std::vector<std::string>& schemes, const Ladder& l) {
   Figure f{"Speed against error: " + l.quantity + ", " + l.name,
            "wall time [s]",
            "|error| [%]",
            {},
            "set logscale xy\nset key top right"};
-  for (const std::string& scheme : opt.schemes)
-    for (int ppc : ppcs) {
+  for (const std::string& scheme : schemes)
+    for (int ppc : kLadderPpc) {
       std::string title = scheme;
       title += ", ";
       title += std::to_string(ppc);
       title += " ppc";
       Series s{title, {}, {}, "linespoints lw 2 pt 7"};
       for (std::size_t i = 0; i < rungs.size(); ++i)
-        if (rungs[i].scheme == scheme && rungs[i].ppc == ppc && std::isfinite(cost[i]) &&
-            std::isfinite(err[i]))
-          s.x.push_back(cost[i]), s.y.push_back(std::max(err[i], 1e-3));
+        if (rungs[i].scheme == scheme && rungs[i].ppc == ppc && std::isfinite(sc.cost[i]) &&
+            std::isfinite(sc.err[i]))
+          s.x.push_back(sc.cost[i]), s.y.push_back(std::max(sc.err[i], 1e-3));
       if (!s.x.empty()) f.series.push_back(std::move(s));
     }
   Series pf{"Pareto front", {}, {}, "lines dt 2 lw 1.5 lc rgb 'black'"};
-  for (std::size_t i : front) pf.x.push_back(cost[i]), pf.y.push_back(std::max(err[i], 1e-3));
+  for (std::size_t i : sc.front)
+    pf.x.push_back(sc.cost[i]), pf.y.push_back(std::max(sc.err[i], 1e-3));
   if (pf.x.size() > 1) f.series.push_back(std::move(pf));
+  return f;
+}
+
+}  // namespace
+
+void Validation::convergence(const Ladder& l) {
+  if (!opt.ladders) return;
+  std::vector<std::vector<Run>> runs;
+  std::vector<Rung> rungs = run_ladder(*this, l, runs);
+  const Scores sc = score(rungs, l);
+
+  md += "\nSpeed against error: " + l.quantity + " of " + l.scene;
+  for (const auto& [k, val] : l.fixed) md += " " + k + "=" + val;
+  md += ", error against " + sc.ref_text + ", each run's wall time (one process a run, " +
+        (opt.threads > 0 ? std::to_string(opt.threads) + " threads" : std::string("all cores")) +
+        "):\n\n";
+  json::Value js, cheapest;
+  md += rung_table(rungs, sc, l, js);
+  md += cheapest_text(rungs, sc, cheapest);
+  const std::string orders = orders_text(rungs, opt.schemes, l, sc.ref);
+  if (!orders.empty())
+    md += " Observed order of convergence in dx and Richardson limit: " + orders + ".";
+  md += "\n\n";
+  const Figure f = speed_figure(rungs, sc, opt.schemes, l);
   if (!f.series.empty()) md += figure(f, "convergence_" + l.name + ".png");
   results["convergence_" + l.name] = {{"quantity", l.quantity},
-                                      {"reference", ref_text},
-                                      {"reference_value", ref},
+                                      {"reference", sc.ref_text},
+                                      {"reference_value", sc.ref},
                                       {"runs", js},
                                       {"cheapest", cheapest}};
 }

@@ -302,10 +302,9 @@ void case_flat(Validation& v) {
   v.md += text::flat_intro(v.opt.paddle);
   // the results live here until the comparison has read their runs
   std::vector<std::vector<FlatResult>> res(v.opt.schemes.size());
-  Validation::ByScheme by_scheme;
-  for (std::size_t k = 0; k < v.opt.schemes.size(); ++k)
-    by_scheme.push_back({v.opt.schemes[k], flat_scheme(v, v.opt.schemes[k], res[k])});
-  v.compare("flat", "worst crest height error [%]", by_scheme);
+  v.compare_schemes(
+      "flat", "worst crest height error [%]",
+      [&](const std::string& scheme, std::size_t k) { return flat_scheme(v, scheme, res[k]); });
   // the ladder: the exact wave placed in a 7 m flume, its crest at G1 (2.5 m) and G2 (5 m)
   Ladder l;
   l.name = "flat";

@@ -218,10 +218,9 @@ void case_slope(Validation& v) {
   v.md += text::slope_intro(
       {kDepth, kEps, dx, 0.5 * dx, kSlopeShore, kSlopeRef, kSlopeFirstPeakPaper, kSlopeDrySpell});
   std::vector<std::vector<Run>> runs(v.opt.schemes.size());
-  Validation::ByScheme by_scheme;
-  for (std::size_t k = 0; k < v.opt.schemes.size(); ++k)
-    by_scheme.push_back({v.opt.schemes[k], slope_scheme(v, v.opt.schemes[k], runs[k])});
-  v.compare("slope", "first Froude peak's distance from Ren et al.'s tau = 13.5 [%]", by_scheme);
+  v.compare_schemes(
+      "slope", "first Froude peak's distance from Ren et al.'s tau = 13.5 [%]",
+      [&](const std::string& scheme, std::size_t k) { return slope_scheme(v, scheme, runs[k]); });
   Ladder l;
   l.name = "slope";
   l.scene = "slope_seawall.lua";

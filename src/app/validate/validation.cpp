@@ -127,6 +127,14 @@ Settings scheme_settings(const std::string& scheme) {
   return {{"scheme", scheme}};
 }
 
+void Validation::compare_schemes(const std::string& what, const std::string& metric,
+                                 const MeasureScheme& one) {
+  ByScheme by_scheme;
+  for (std::size_t k = 0; k < opt.schemes.size(); ++k)
+    by_scheme.push_back({opt.schemes[k], one(opt.schemes[k], k)});
+  compare(what, metric, by_scheme);
+}
+
 void Validation::compare(const std::string& what, const std::string& metric,
                          const ByScheme& by_scheme) {
   if (by_scheme.size() < 2) return;

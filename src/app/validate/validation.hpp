@@ -107,6 +107,12 @@ class Validation {
   // the first scheme's cost over each other's, in the report and in validate.json as
   // "schemes_<what>".
   void compare(const std::string& what, const std::string& metric, const ByScheme& by_scheme);
+  // compare() of one(scheme, k)'s measures for each scheme of the options (scheme =
+  // opt.schemes[k]).
+  using MeasureScheme =
+      std::function<std::vector<Measure>(const std::string& scheme, std::size_t k)>;
+  void compare_schemes(const std::string& what, const std::string& metric,
+                       const MeasureScheme& one);
   // Runs the ladder (through the study runner; a rerun reuses finished runs) and adds its
   // speed-against-error table, the Pareto front, the cheapest run within 5, 2 and 1 % and the
   // observed order of convergence to the report, and "convergence_<name>" to validate.json.

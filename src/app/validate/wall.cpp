@@ -375,10 +375,9 @@ void case_runup(Validation& v) {
   for (const std::string& scheme : v.opt.schemes) sweep(v, scheme, true), sweep(v, scheme, false);
   v.md += text::runup_intro(v.opt.paddle, sweep_dx(v));
   const Table ex = read_csv(v.refs / "chan_street_1970_wall_runup_experiments.csv");
-  Validation::ByScheme by_scheme;
-  for (const std::string& scheme : v.opt.schemes)
-    by_scheme.push_back({scheme, runup_scheme(v, scheme, ex)});
-  v.compare("runup", "R/d deviation from Su & Mirie [%]", by_scheme);
+  v.compare_schemes(
+      "runup", "R/d deviation from Su & Mirie [%]",
+      [&](const std::string& scheme, std::size_t) { return runup_scheme(v, scheme, ex); });
   v.convergence(
       wall_ladder("runup", "R/d", "Su & Mirie (1980), R/d = " + num(su_mirie(0.3), 4),
                   su_mirie(0.3), [](const Run& r) {
@@ -389,10 +388,9 @@ void case_runup(Validation& v) {
 void case_impact(Validation& v) {
   for (const std::string& scheme : v.opt.schemes) sweep(v, scheme, false);
   v.md += text::impact_intro();
-  Validation::ByScheme by_scheme;
-  for (const std::string& scheme : v.opt.schemes)
-    by_scheme.push_back({scheme, impact_scheme(v, scheme)});
-  v.compare("impact", "raw peak F/(rho g d^2) (the run-up's piston runs)", by_scheme);
+  v.compare_schemes(
+      "impact", "raw peak F/(rho g d^2) (the run-up's piston runs)",
+      [&](const std::string& scheme, std::size_t) { return impact_scheme(v, scheme); });
   // no theory gives the peak force: the reference is the finest run
   v.convergence(
       wall_ladder("impact", "raw peak F/(rho g d^2)", "the finest run", kNaN, [](const Run& r) {
