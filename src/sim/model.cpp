@@ -314,16 +314,14 @@ void compile_bodies(Model& m, const SceneDesc& desc, Extent& e) {
                        "\"apic\", or fixed = true");
     m.bodies.push_back(std::move(b));
   }
-  for (const ForceDef& f : desc.forces) {
-    const int i = m.body_index(f.body);
-    if (i < 0) throw InputError(f.loc, "force.body: no body named \"" + f.body + "\"");
+  // the bodies force{} and runup{} read
+  auto sense = [&](const char* key, const std::string& body, const SourceLoc& loc) {
+    const int i = m.body_index(body);
+    if (i < 0) throw InputError(loc, std::string(key) + ": no body named \"" + body + "\"");
     m.bodies[std::size_t(i)].sensed = true;
-  }
-  for (const RunupDef& r : desc.runups) {
-    const int i = m.body_index(r.body);
-    if (i < 0) throw InputError(r.loc, "runup.body: no body named \"" + r.body + "\"");
-    m.bodies[std::size_t(i)].sensed = true;
-  }
+  };
+  for (const ForceDef& f : desc.forces) sense("force.body", f.body, f.loc);
+  for (const RunupDef& r : desc.runups) sense("runup.body", r.body, r.loc);
   m.contact = !m.bodies.empty();
 }
 
