@@ -41,12 +41,14 @@
 
 namespace flume::couple {
 
-// Contact constants of one body with the water, per metre of width.
+// Contact constants of one body with the water (Ren et al. Eqs. 28-29), per metre of width: the
+// paper's constants divided by the slab thickness they refer to (sim/model.cpp resolves them).
 struct ContactParams {
-  double kn = 0;      // [N/m per m]
-  double gn = 0;      // [kg/s per m]
-  double gt = 0;      // [kg/s per m]
-  bool guard = true;  // keep the points' centres out of the body (the guard above)
+  double sphero_radius = 0;  // [m] the body's dilation radius
+  double kn = 0;             // [N/m per m] normal stiffness
+  double gn = 0;             // [kg/s per m] normal damping
+  double gt = 0;             // [kg/s per m] tangential damping
+  bool guard = true;         // keep the points' centres out of the body (the guard above)
 };
 
 // What one body felt this step: the coupler's contact report. The solver leaves it in the state

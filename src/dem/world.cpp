@@ -8,7 +8,7 @@
 
 namespace flume::dem {
 
-World::World(ContactParams params, Vec2 gravity) : params_(params), gravity_(gravity) {
+World::World(CollisionParams params, Vec2 gravity) : params_(params), gravity_(gravity) {
   auto check = [](bool ok, const std::string& what, double v) {
     if (!ok) throw InputError("dem contact: " + what + ", got " + std::to_string(v));
   };
@@ -29,7 +29,7 @@ void World::clear_forces() {
 }
 
 void World::collide() {
-  contacts_.clear();
+  collisions_.clear();
   const int n = size();
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) {
@@ -85,7 +85,7 @@ void World::add_contact(int ia, int ib, const Vec2& vertex, const Vec2& closest,
   Vec2 f = fn * normal + ft;
   a.add_force_at(f, p);
   b.add_force_at(-f, p);
-  contacts_.push_back(BodyContact{ia, ib, p, normal, overlap, f});
+  collisions_.push_back(Collision{ia, ib, p, normal, overlap, f});
 }
 
 void World::integrate(double dt) {
@@ -129,7 +129,7 @@ double World::potential_energy() const {
 
 double World::contact_energy() const {
   double e = 0;
-  for (const BodyContact& c : contacts_) e += 0.5 * params_.kn * c.overlap * c.overlap;
+  for (const Collision& c : collisions_) e += 0.5 * params_.kn * c.overlap * c.overlap;
   return e;
 }
 

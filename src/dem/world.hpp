@@ -35,7 +35,7 @@
 namespace flume::dem {
 
 // Body-body contact constants, per metre of out-of-plane width.
-struct ContactParams {
+struct CollisionParams {
   double kn = 1e6;  // [N/m^2] normal stiffness: force per metre of width per metre of overlap
   double gn = 1e3;  // [N s/m^2] normal dashpot (about 10 % of critical for 20 kg/m bodies)
   double gt = 1e3;  // [N s/m^2] tangential dashpot on the sliding velocity
@@ -43,7 +43,7 @@ struct ContactParams {
 };
 
 // One contact of the last collide(): a vertex of body `a` against body `b`.
-struct BodyContact {
+struct Collision {
   int a = 0, b = 0;    // body indices; the vertex belongs to a
   Vec2 point{0, 0};    // [m] where the force acts: midway through the overlap
   Vec2 normal{0, 1};   // [-] unit normal from b towards a
@@ -54,7 +54,7 @@ struct BodyContact {
 class World {
  public:
   // Throws flume::InputError for a non-positive stiffness or a negative dashpot or friction.
-  explicit World(ContactParams params = {}, Vec2 gravity = Vec2(0, -kGravity));
+  explicit World(CollisionParams params = {}, Vec2 gravity = Vec2(0, -kGravity));
 
   // Adds a body and returns its index (bodies keep their index for the life of the world).
   int add(RigidBody body);
@@ -63,7 +63,7 @@ class World {
   const RigidBody& body(int i) const { return bodies_[i]; }
   std::span<RigidBody> bodies() { return bodies_; }
   std::span<const RigidBody> bodies() const { return bodies_; }
-  const ContactParams& params() const { return params_; }
+  const CollisionParams& params() const { return params_; }
   const Vec2& gravity() const { return gravity_; }  // [m/s^2]
 
   // The body phase of a time step: clear_forces(), collide(), then whatever else acts on the
@@ -77,8 +77,8 @@ class World {
     integrate(dt);
   }
 
-  // The contacts found by the last collide().
-  std::span<const BodyContact> contacts() const { return contacts_; }
+  // The body-body collisions found by the last collide().
+  std::span<const Collision> collisions() const { return collisions_; }
 
   // Time step for the body contacts [s]: sqrt(m / k_n) (paper Eq. 30's form, the caller applies
   // its safety factor), m the smallest effective mass of a free body at a contact point on its
@@ -105,10 +105,10 @@ class World {
   void add_contact(int a, int b, const Vec2& vertex, const Vec2& closest, const Vec2& normal,
                    double overlap);
 
-  ContactParams params_;
+  CollisionParams params_;
   Vec2 gravity_;
   std::vector<RigidBody> bodies_;
-  std::vector<BodyContact> contacts_;
+  std::vector<Collision> collisions_;
 };
 
 }  // namespace flume::dem

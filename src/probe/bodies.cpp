@@ -65,7 +65,7 @@ void BodyTrack<T>::record(const State<T>& s) {
     const couple::BodyContact& c = s.loads[std::size_t(b)];
     // the other bodies' contacts: each acts on its vertex's body a and, opposite, on b
     Vec2 contact(0, 0);
-    for (const dem::BodyContact& bc : s.world.contacts())
+    for (const dem::Collision& bc : s.world.collisions())
       contact += bc.a == b ? bc.force : bc.b == b ? Vec2(-bc.force) : Vec2(0, 0);
     update(ext_[k], s.t, x.x(), x.y(), v.norm(), contact.norm());
     file_.append_line(t + "," + body.name() + "," + num(x.x()) + "," + num(x.y()) + "," +

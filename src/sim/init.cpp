@@ -188,7 +188,7 @@ void add_bodies(const Model& m, State<T>& s) {
       throw InputError(b.loc, std::string(b.kind == BodyKind::body ? "body" : "geometry") + " \"" +
                                   b.name + "\": " + e.what());
     }
-    s.contact.push_back({b.contact.kn, b.contact.gn, b.contact.gt, b.contact.guard});
+    s.contact.push_back(b.contact);
   }
 }
 

@@ -44,11 +44,12 @@ double polygon_area(const std::vector<Vec2>& p) {
 
 // Contact constants: the body's own, else the scene's contact{}, else the paper's Table 2;
 // per point of a slab `thickness` thick, turned into per metre of width.
-ContactModel resolve_contact(const ContactDef& body, const ContactDef& scene, double thickness) {
+couple::ContactParams resolve_contact(const ContactDef& body, const ContactDef& scene,
+                                      double thickness) {
   auto pick = [](const std::optional<double>& a, const std::optional<double>& b, double paper) {
     return a ? *a : b ? *b : paper;
   };
-  ContactModel c;
+  couple::ContactParams c;
   c.sphero_radius = pick(body.sphero_radius, scene.sphero_radius, PaperContact::sphero_radius);
   c.kn = pick(body.kn, scene.kn, PaperContact::kn) / thickness;
   c.gn = pick(body.gn, scene.gn, PaperContact::gn) / thickness;

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "couple/coupling.hpp"
 #include "mpm/engine.hpp"
 #include "sim/scene_desc.hpp"
 #include "wave/piston.hpp"
@@ -23,25 +24,15 @@ namespace flume {
 enum class BodyKind { piston, wall, slope, body };
 enum class Motion { fixed, kinematic, free };
 
-// Contact constants of one body with the water (Ren et al. Eqs. 28-29), already per metre of
-// width (divided by the slab thickness the paper's constants refer to).
-struct ContactModel {
-  double sphero_radius = PaperContact::sphero_radius;  // [m]
-  double kn = 0;                                       // [N/m per m] normal stiffness
-  double gn = 0;                                       // [kg/s per m] normal damping
-  double gt = 0;                                       // [kg/s per m] tangential damping
-  bool guard = true;  // points kept out of the body (couple/coupling.hpp; not in the paper)
-};
-
 struct BodyModel {
   std::string name;
   BodyKind kind = BodyKind::body;
   Motion motion = Motion::fixed;
-  std::vector<Vec2> polygon;  // [m] core polygon, world coordinates at rest (t = 0)
-  double density = 2000;      // [kg/m^3]
-  Vec2 velocity{0, 0};        // [m/s] initial (free bodies)
-  double omega = 0;           // [rad/s] initial (free bodies)
-  ContactModel contact;
+  std::vector<Vec2> polygon;      // [m] core polygon, world coordinates at rest (t = 0)
+  double density = 2000;          // [kg/m^3]
+  Vec2 velocity{0, 0};            // [m/s] initial (free bodies)
+  double omega = 0;               // [rad/s] initial (free bodies)
+  couple::ContactParams contact;  // with the water
   // kinematic drivers: a piston's face moves +x by trajectory(t - start)
   std::optional<wave::PistonTrajectory> trajectory;
   double start = 0;     // [s]

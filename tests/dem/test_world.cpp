@@ -12,8 +12,8 @@
 
 using flume::kGravity;
 using flume::Vec2;
-using flume::dem::BodyContact;
-using flume::dem::ContactParams;
+using flume::dem::Collision;
+using flume::dem::CollisionParams;
 using flume::dem::Motion;
 using flume::dem::RigidBody;
 using flume::dem::Spheropolygon;
@@ -62,7 +62,7 @@ double angular_momentum(const World& w) {
 }  // namespace
 
 TEST_CASE("contact geometry: vertex on face, face on face, notch, vertex on vertex") {
-  ContactParams cp;
+  CollisionParams cp;
   cp.gn = cp.gt = 0;
   const double delta = 1e-3;  // [m] the overlap each case is built with
   const double reach = 2 * kR;
@@ -72,8 +72,8 @@ TEST_CASE("contact geometry: vertex on face, face on face, notch, vertex on vert
     w.add(slab());
     w.add(diamond(reach - delta));
     w.collide();
-    REQUIRE(w.contacts().size() == 1);
-    const BodyContact& c = w.contacts()[0];
+    REQUIRE(w.collisions().size() == 1);
+    const Collision& c = w.collisions()[0];
     CHECK(c.a == 1);
     CHECK(c.overlap == doctest::Approx(delta).epsilon(1e-12));
     CHECK((c.normal - Vec2(0, 1)).norm() < 1e-15);
@@ -88,8 +88,8 @@ TEST_CASE("contact geometry: vertex on face, face on face, notch, vertex on vert
     w.add(slab());
     w.add(box(reach - delta));
     w.collide();
-    REQUIRE(w.contacts().size() == 2);
-    for (const BodyContact& c : w.contacts()) {
+    REQUIRE(w.collisions().size() == 2);
+    for (const Collision& c : w.collisions()) {
       CHECK(c.overlap == doctest::Approx(delta).epsilon(1e-12));
       CHECK(std::abs(std::abs(c.point.x()) - 0.1) < 1e-15);
     }
@@ -103,7 +103,7 @@ TEST_CASE("contact geometry: vertex on face, face on face, notch, vertex on vert
     w.add(RigidBody(Spheropolygon({{0.5 + d, 0.5 + d}, {0.6, 0.55}, {0.55, 0.6}}, kR), 2000,
                     Motion::free));
     w.collide();
-    REQUIRE(w.contacts().size() == 2);
+    REQUIRE(w.collisions().size() == 2);
     Vec2 f = w.body(1).force();
     CHECK(f.x() == doctest::Approx(cp.kn * delta).epsilon(1e-9));
     CHECK(f.y() == doctest::Approx(cp.kn * delta).epsilon(1e-9));
@@ -114,8 +114,8 @@ TEST_CASE("contact geometry: vertex on face, face on face, notch, vertex on vert
                     Motion::fixed));
     w.add(diamond(reach - delta));
     w.collide();
-    REQUIRE(w.contacts().size() == 2);
-    CHECK(w.contacts()[0].a != w.contacts()[1].a);
+    REQUIRE(w.collisions().size() == 2);
+    CHECK(w.collisions()[0].a != w.collisions()[1].a);
     CHECK(w.body(1).force().y() == doctest::Approx(2 * cp.kn * delta).epsilon(1e-9));
   }
   SUBCASE("a vertex through the other core is pushed out the nearest way") {
@@ -123,8 +123,8 @@ TEST_CASE("contact geometry: vertex on face, face on face, notch, vertex on vert
     w.add(slab());
     w.add(box(-0.01));  // bottom face 1 cm inside the slab
     w.collide();
-    REQUIRE(w.contacts().size() == 2);
-    for (const BodyContact& c : w.contacts()) {
+    REQUIRE(w.collisions().size() == 2);
+    for (const Collision& c : w.collisions()) {
       CHECK((c.normal - Vec2(0, 1)).norm() < 1e-15);
       CHECK(c.overlap == doctest::Approx(reach + 0.01));
     }
@@ -136,13 +136,13 @@ TEST_CASE("contact geometry: vertex on face, face on face, notch, vertex on vert
     w.add(box(-0.05, Motion::kinematic));  // overlaps the fixed slab: not a pair
     w.add(box(3.0));                       // far: the broad phase drops it
     w.collide();
-    CHECK(w.contacts().empty());
+    CHECK(w.collisions().empty());
     CHECK(w.body(2).force().isZero());
   }
 }
 
 TEST_CASE("contact forces: dashpot on the approach, never pulling, Coulomb-limited friction") {
-  ContactParams cp;
+  CollisionParams cp;
   cp.kn = 1e6;
   cp.gn = 2e3;
   cp.gt = 1e5;  // so the Coulomb limit binds
@@ -156,7 +156,7 @@ TEST_CASE("contact forces: dashpot on the approach, never pulling, Coulomb-limit
   w.body(1).set_velocity(Vec2(0.5, -0.1), 0);
   w.collide();
   double fn = cp.kn * delta + cp.gn * 0.1;
-  for (const BodyContact& c : w.contacts()) {
+  for (const Collision& c : w.collisions()) {
     CHECK(c.force.y() == doctest::Approx(fn).epsilon(1e-12));
     CHECK(c.force.x() == doctest::Approx(-cp.mu * fn).epsilon(1e-12));
   }
@@ -171,7 +171,7 @@ TEST_CASE("contact forces: dashpot on the approach, never pulling, Coulomb-limit
   w.clear_forces();
   w.body(1).set_velocity(Vec2(0, 10), 0);
   w.collide();
-  CHECK(w.contacts().size() == 2);
+  CHECK(w.collisions().size() == 2);
   CHECK(w.body(1).force().isZero());
 
   // a kinematic body's velocity enters the dashpot the same way
@@ -184,7 +184,7 @@ TEST_CASE("contact forces: dashpot on the approach, never pulling, Coulomb-limit
 }
 
 TEST_CASE("a box dropped on a fixed slab comes to rest with each of its two contacts at m g / 2k") {
-  ContactParams cp;
+  CollisionParams cp;
   cp.kn = 1e6;
   cp.gn = 3e3;  // about 0.35 of critical for the two springs in parallel
   cp.gt = 1e3;
@@ -197,8 +197,8 @@ TEST_CASE("a box dropped on a fixed slab comes to rest with each of its two cont
   w.collide();
   const double m = w.body(b).mass();
   const double rest = m * kGravity / (2 * cp.kn);
-  REQUIRE(w.contacts().size() == 2);
-  for (const BodyContact& c : w.contacts()) CHECK(c.overlap == doctest::Approx(rest).epsilon(1e-6));
+  REQUIRE(w.collisions().size() == 2);
+  for (const Collision& c : w.collisions()) CHECK(c.overlap == doctest::Approx(rest).epsilon(1e-6));
   // the geometry says the same: the gap between the cores
   double gap = w.body(b).posed().vertices()[0].y() - 0.0;
   CHECK(2 * kR - gap == doctest::Approx(rest).epsilon(1e-6));
@@ -215,7 +215,7 @@ TEST_CASE("an undamped bounce conserves energy to O((w dt)^2)") {
   // and fall ~4x when the step halves.
   double omega_dt2 = 0;  // (dt / stable_dt)^2 at the larger step
   auto run = [&](double dt, double* rebound) {
-    ContactParams cp;
+    CollisionParams cp;
     cp.kn = 1e6;
     cp.gn = cp.gt = 0;
     World w(cp);
@@ -234,10 +234,10 @@ TEST_CASE("an undamped bounce conserves energy to O((w dt)^2)") {
       w.integrate(dt);
       w.clear_forces();
       w.collide();
-      touched = touched || !w.contacts().empty();
+      touched = touched || !w.collisions().empty();
       double e = w.kinetic_energy() + w.potential_energy() + w.contact_energy();
       worst = std::max(worst, std::abs(e - e0));
-      if (touched && w.contacts().empty()) peak = std::max(peak, w.body(b).velocity().y());
+      if (touched && w.collisions().empty()) peak = std::max(peak, w.body(b).velocity().y());
     }
     CHECK(touched);
     *rebound = peak;
@@ -253,7 +253,7 @@ TEST_CASE("an undamped bounce conserves energy to O((w dt)^2)") {
 }
 
 TEST_CASE("contacts conserve linear and angular momentum, with damping and friction") {
-  ContactParams cp;
+  CollisionParams cp;
   cp.kn = 1e5;
   cp.gn = 200;
   cp.gt = 500;
@@ -270,7 +270,7 @@ TEST_CASE("contacts conserve linear and angular momentum, with damping and frict
   const double dt = 0.1 * w.stable_dt();
   for (int k = 0; k * dt < 0.5; ++k) {
     w.step(dt);
-    touched += !w.contacts().empty();
+    touched += !w.collisions().empty();
   }
   CHECK(touched > 10);
   CHECK(std::abs(w.body(a).omega() - 3.0) > 0.1);  // the contact changed the spins
@@ -279,7 +279,7 @@ TEST_CASE("contacts conserve linear and angular momentum, with damping and frict
 }
 
 TEST_CASE("stable time step: sqrt(m_eff / k_n), shorter with two free bodies") {
-  ContactParams cp;
+  CollisionParams cp;
   cp.gn = 0;
   World w(cp);
   w.add(slab());
@@ -293,13 +293,13 @@ TEST_CASE("stable time step: sqrt(m_eff / k_n), shorter with two free bodies") {
   w.add(box(2.0));
   CHECK(w.stable_dt() == doctest::Approx(one / std::sqrt(2.0)).epsilon(1e-14));
   // a dashpot shortens it
-  ContactParams damped = cp;
+  CollisionParams damped = cp;
   damped.gn = 1e3;
   World d(damped);
   d.add(box(0.5));
   CHECK(d.stable_dt() < one);
-  CHECK_THROWS_AS(World(ContactParams{0.0, 0, 0, 0}), flume::InputError);
-  CHECK_THROWS_AS(World(ContactParams{1e6, -1, 0, 0}), flume::InputError);
+  CHECK_THROWS_AS(World(CollisionParams{0.0, 0, 0, 0}), flume::InputError);
+  CHECK_THROWS_AS(World(CollisionParams{1e6, -1, 0, 0}), flume::InputError);
   CHECK_THROWS_AS(w.integrate(0.0), flume::Error);
 }
 
@@ -323,7 +323,7 @@ TEST_CASE("determinism: two identical runs give identical bits") {
       w.body(paddle).set_pose(w.body(paddle).shape().centroid() + Vec2(0.2 * t, 0), 0);
       w.body(paddle).set_velocity(Vec2(0.2, 0), 0);
       w.step(dt);
-      contacts += w.contacts().size();
+      contacts += w.collisions().size();
     }
     std::vector<double> state;
     for (const RigidBody& b : w.bodies())
