@@ -91,7 +91,6 @@ class Coupler {
                   const std::vector<ContactParams>& params, double dt,
                   std::vector<BodyContact>& out);
 
-  double r_point() const { return r_point_; }
 
  private:
   double r_point_, r_extend_, half_, wet_;

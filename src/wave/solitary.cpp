@@ -108,7 +108,7 @@ Vec2 SolitaryWave::velocity(double xi, double z, Order order) const {
         z * c * depth_ / ((depth_ + h) * (depth_ + h)) * 2.0 * k_ * h * std::tanh(k_ * xi);
     return {u, w};
   }
-  // Grimshaw (1971) third order, as restated in FORMULAS.md; second order (Laitone 1960) drops
+  // Grimshaw (1971, J. Fluid Mech. 46, 611-622) third order; second order (Laitone 1960) drops
   // the eps^3 brackets. s = sech A, q = tanh A, A = alpha xi/d, Z = z/d.
   const double a = decay(order) * xi;
   const double s = sech(a), q = std::tanh(a);

@@ -9,8 +9,8 @@
 //            depth-uniform u = c eta/(d+eta) (Goring 1978, the flux of a permanent wave) and w from
 //            continuity with w(0) = 0. This is the wave a piston paddle is programmed to make.
 //   second - Laitone (1960): the eps^2 truncation of the third-order series below.
-//   third  - Grimshaw (1971), celerity also Fenton (1972), exactly as the reference FORMULAS.md
-//            restates it (continuity and kinematic surface residuals ~eps^4.5; measured 2-3
+//   third  - Grimshaw (1971), celerity also Fenton (1972), the series exactly as Grimshaw states
+//            it (continuity and kinematic surface residuals ~eps^4.5; measured 2-3
 //            eps^4.5). The vertical velocity carries a factor sqrt(3 eps) Z q in front of its
 //            bracket; a widely copied implementation drops it and flips a sign, so tests check
 //            continuity.
