@@ -6,6 +6,7 @@
 #include <random>
 
 #include "mpm/engine.hpp"
+#include "mpm/kernel.hpp"
 
 using namespace flume;
 using namespace flume::mpm;
@@ -13,8 +14,10 @@ using namespace flume::mpm;
 namespace {
 
 template <class T>
-Engine<T> make_block(ShapeKind shape, TransferKind transfer, bool viscous, unsigned seed) {
+Engine<T> make_block(ShapeKind shape, TransferKind transfer, bool viscous, unsigned seed,
+                     ContactSpread spread = ContactSpread::surface) {
   EngineConfig cfg;
+  cfg.contact_spread = spread;
   cfg.h = 0.01;
   cfg.origin = Vec2(-0.04, -0.04);
   cfg.blocks = {8, 8};  // 64 x 64 nodes: 0.64 m square
@@ -150,5 +153,61 @@ TEST_CASE("a rigid translation is carried exactly by PIC and APIC") {
     CHECK(worst < 1e-12);
     CHECK(p.x[0][5] == doctest::Approx(x0 + 0.3 * dt).epsilon(1e-12));
     CHECK(p.x[1][5] == doctest::Approx(z0 - 0.2 * dt).epsilon(1e-12));
+  }
+}
+
+TEST_CASE(
+    "contact forces reach the grid whole under either spread, the surface one nearer the wall") {
+  // the block's right column of points pressed by a wall 2 mm beyond their edge: the paper's
+  // shape-function spread and flume's surface spread each put exactly the points' forces on the
+  // grid (times dt for APIC's momentum field), the surface one with its centroid nearer the wall
+  const double dt = 1e-4, s = 0.005;
+  const int n1 = 40;
+  struct Variant {
+    ShapeKind shape;
+    TransferKind transfer;
+  };
+  for (const Variant& var : {Variant{ShapeKind::gimp, TransferKind::flip},
+                             Variant{ShapeKind::quadratic, TransferKind::apic}}) {
+    const bool apic = var.transfer == TransferKind::apic;
+    const int f = apic ? kernel::kPx : kernel::kFx;
+    double centroid[2] = {0, 0};
+    for (const ContactSpread spread : {ContactSpread::shape, ContactSpread::surface}) {
+      Engine<double> e = make_block<double>(var.shape, var.transfer, false, 5, spread);
+      e.bin();
+      e.p2g(dt);
+      const auto& g = e.grid();
+      std::vector<double> before;
+      for (int i = 0; i < 64; ++i)
+        for (int k = 0; k < 64; ++k) {
+          const long n = g.node_index(i, k);
+          before.push_back(n < 0 ? 0.0 : g.at(n, f));
+        }
+      std::vector<PointForce> forces;
+      double total = 0;
+      for (int b = 0; b < n1; ++b) {
+        const std::uint32_t i = std::uint32_t((n1 - 1) * n1 + b);
+        const double x = e.points().x[0][i], z = e.points().x[1][i];
+        forces.push_back({i, -2.0, 0.5, x + 0.5 * s + 0.002, z});
+        total += -2.0;
+      }
+      e.add_point_forces(forces, dt);
+      double sum = 0, moment = 0;
+      std::size_t j = 0;
+      for (int i = 0; i < 64; ++i)
+        for (int k = 0; k < 64; ++k, ++j) {
+          const long n = g.node_index(i, k);
+          const double d = (n < 0 ? 0.0 : g.at(n, f)) - before[j];
+          sum += d;
+          moment += d * (-0.04 + 0.01 * i);
+        }
+      const double scale = apic ? dt : 1.0;
+      CAPTURE(int(spread));
+      CHECK(sum == doctest::Approx(total * scale).epsilon(1e-12));
+      centroid[spread == ContactSpread::surface ? 1 : 0] = moment / sum;
+    }
+    MESSAGE("force centroid x: shape " << centroid[0] << " m, surface " << centroid[1]
+                                       << " m (wall at " << 0.2 + n1 * s + 0.002 << " m)");
+    CHECK(centroid[1] > centroid[0] + 1e-4);
   }
 }
