@@ -302,30 +302,33 @@ void Engine<T>::add_point_forces(const std::vector<PointForce>& forces, double d
       T wx[SP], dwx[SP], wz[SP], dwz[SP];
       const int gbx = S::eval(fx, inv_h, lp, wx, dwx);
       const int gbz = S::eval(fz, inv_h, lp, wz, dwz);
-      // ... times the grid basis where the traction acts (GIMP's grid basis is the linear hat,
-      // GIMP with a vanishing domain), renormalised: the force goes to the nodes at the water's
-      // boundary, and only to nodes that hold this point's mass, so no light node is overloaded
-      const T ax = (T(pf.ax) - ox) * inv_h, az = (T(pf.az) - oz) * inv_h;
-      T sx[SP], sz[SP], tmp[SP];
-      const int sbx = S::eval(ax, inv_h, T(1e-6), sx, tmp);
-      const int sbz = S::eval(az, inv_h, T(1e-6), sz, tmp);
+      // the paper (spread "shape"): the force goes with those weights alone
       T ux[SP], uz[SP];
-      for (int a = 0; a < SP; ++a) {
-        if (!surface) {  // the paper: the force spread with the point's shape functions alone
-          ux[a] = wx[a], uz[a] = wz[a];
-          continue;
+      std::copy(wx, wx + SP, ux);
+      std::copy(wz, wz + SP, uz);
+      T norm = 1;
+      if (surface) {
+        // ... times the grid basis where the traction acts (GIMP's grid basis is the linear
+        // hat, GIMP with a vanishing domain), renormalised: the force goes to the nodes at the
+        // water's boundary, and only to nodes that hold this point's mass, so no light node is
+        // overloaded
+        const T ax = (T(pf.ax) - ox) * inv_h, az = (T(pf.az) - oz) * inv_h;
+        T sx[SP], sz[SP], tmp[SP];
+        const int sbx = S::eval(ax, inv_h, T(1e-6), sx, tmp);
+        const int sbz = S::eval(az, inv_h, T(1e-6), sz, tmp);
+        T sum_x = 0, sum_z = 0;
+        for (int a = 0; a < SP; ++a) {
+          const int kx = gbx + a - sbx, kz = gbz + a - sbz;
+          ux[a] *= kx >= 0 && kx < SP ? sx[kx] : T(0);
+          uz[a] *= kz >= 0 && kz < SP ? sz[kz] : T(0);
+          sum_x += ux[a], sum_z += uz[a];
         }
-        const int kx = gbx + a - sbx, kz = gbz + a - sbz;
-        ux[a] = wx[a] * (kx >= 0 && kx < SP ? sx[kx] : T(0));
-        uz[a] = wz[a] * (kz >= 0 && kz < SP ? sz[kz] : T(0));
+        // a traction point outside the point's stencil cannot happen for a point in contact;
+        // fall back to the point's weights if it ever does
+        if (!(sum_x > T(0))) std::copy(wx, wx + SP, ux), sum_x = 1;
+        if (!(sum_z > T(0))) std::copy(wz, wz + SP, uz), sum_z = 1;
+        norm = T(1) / (sum_x * sum_z);
       }
-      T sum_x = 0, sum_z = 0;
-      for (int a = 0; a < SP; ++a) sum_x += ux[a], sum_z += uz[a];
-      // a traction point outside the point's stencil cannot happen for a point in contact;
-      // fall back to the point's weights if it ever does
-      if (!(sum_x > T(0))) std::copy(wx, wx + SP, ux), sum_x = 1;
-      if (!(sum_z > T(0))) std::copy(wz, wz + SP, uz), sum_z = 1;
-      const T norm = surface ? T(1) / (sum_x * sum_z) : T(1);
       for (int b = 0; b < SP; ++b)
         for (int a = 0; a < SP; ++a) {
           const long n = grid_.node_index(gbx + a, gbz + b);

@@ -38,11 +38,10 @@ std::vector<Switch> switches() {
 
 }  // namespace
 
-void fidelity_runs(Validation& v) {
-  const double dx = v.opt.quick ? 0.02 : 0.01;
+void fidelity_runs(Validation& v, double dx, double depth) {
   const double eps = 0.3, ref = su_mirie(eps);
   const Settings fixed = {
-      {"eps", "0.3"}, {"incident", "wave"}, {"theory", "exact"}, {"dx", num(dx)}, {"ppc", "4"}};
+      {"eps", num(eps)}, {"incident", "wave"}, {"theory", "exact"}, {"dx", num(dx)}, {"ppc", "4"}};
   const std::vector<Switch> sw = switches();
   std::vector<Settings> given;
   for (const Switch& s : sw) given.push_back(s.sets);
@@ -50,7 +49,7 @@ void fidelity_runs(Validation& v) {
 
   std::vector<std::vector<std::string>> rows;
   json::Value js = json::Value::array();
-  const double f_scale = kRho * kGravity * 0.2 * 0.2;  // [N/m] rho g d^2 at d = 0.2 m
+  const double f_scale = kRho * kGravity * depth * depth;  // [N/m] rho g d^2
   for (std::size_t i = 0; i < sw.size(); ++i) {
     const Run& r = runs[i];
     double R = kNaN, F = kNaN, leaks = kNaN, steps = kNaN;

@@ -383,7 +383,7 @@ void case_runup(Validation& v) {
                   su_mirie(0.3), [](const Run& r) {
                     return r.summary.at("runup").at(0).at("runup_max_over_d").get<double>();
                   }));
-  fidelity_runs(v);
+  fidelity_runs(v, sweep_dx(v), kDepth);
 }
 
 void case_impact(Validation& v) {
