@@ -126,10 +126,9 @@ void info(const RunOptions& opt) {
              (desc.solver.sound_speed
                   ? " (scene)"
                   : " (10 x expected flow speed " + format("%.3g", m.expected_speed) + " m/s)"));
-    const bool on_cell = std::abs(m.step_length - m.dx) < 1e-12 * m.dx;
     line("time step",
          format("%.3g", m.dt_initial) + " s (Eq. 30: acoustic " + format("%.3g", m.dt_acoustic) +
-             " s on the " + (on_cell ? "cell" : "point spacing") +
+             " s on the " + (m.step_on_cell ? "cell" : "point spacing") +
              (m.step_sound_local ? " and the local sound speed" : "") + ", contact " +
              (std::isfinite(m.dt_contact) ? format("%.3g", m.dt_contact) + " s"
                                           : std::string("none")) +

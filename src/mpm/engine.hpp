@@ -57,6 +57,7 @@ struct EngineConfig {
   std::array<int, 2> blocks{0, 0};  // grid blocks along x and z
   ShapeKind shape = ShapeKind::gimp;
   TransferKind transfer = TransferKind::flip;
+  // (these defaults are the engine's own; compile() sets every one from the scene's scheme)
   double flip = 0.99;  // [-] FLIP fraction (1 = pure FLIP, 0 = PIC)
   // how add_point_forces spreads a point's contact force over the grid
   ContactSpread contact_spread = ContactSpread::surface;
@@ -72,13 +73,13 @@ struct EngineConfig {
 };
 
 // An external force on a water point, added to the grid after P2G: a traction acting where the
-// water meets a body. It goes to the nodes with weights S_ip N_i(a), renormalised: the point's
-// own weights S_ip times the grid basis N_i at the place a where the traction acts (the linear
-// hat for GIMP, whose grid basis that is; the B-spline otherwise). Spread with S_ip alone, a
-// wall force would reach nodes a cell inside the water that the pressure does not load, and the
-// water next to a wall settles into a column-by-column pressure checkerboard (still water beside
-// a seawall: 40 % rms pressure error after 0.2 s); spread with N_i(a) alone, a moving paddle's
-// face would load nodes that hold almost no water. The product does neither.
+// water meets a body. EngineConfig::contact_spread says how: ContactSpread::shape (the paper)
+// with the point's own weights S_ip; ContactSpread::surface with S_ip N_i(a), renormalised, N_i
+// the grid basis at the place a where the traction acts (the linear hat for GIMP, whose grid
+// basis that is; the B-spline otherwise). Spread with S_ip alone, a wall force reaches nodes a
+// cell inside the water that the pressure does not load (still water beside a seawall at dx
+// 0.01 m: the wall force wanders 2.4 % instead of 0.14 %); spread with N_i(a) alone, a moving
+// paddle's face would load nodes that hold almost no water. The product does neither.
 struct PointForce {
   std::uint32_t point;  // the water point it acts on
   double fx, fz;        // [N/m]
@@ -150,8 +151,9 @@ class Engine {
     nstep_ = steps;
   }
 
-  // The points were moved by another step than g2p() (the projection scheme, src/flow): their
-  // blocks from their new positions, and the step counted (for reorder_every).
+  // The points were moved by another step than g2p() (the projection scheme, src/flow) or after
+  // it (the contact guard): their blocks from their new positions, and a step counted (for
+  // reorder_every).
   void moved() {
     compute_keys();
     ++nstep_;

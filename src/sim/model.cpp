@@ -131,8 +131,8 @@ void compile_resolution(Model& m, const FlumeDef& fl) {
   m.spacing = fl.dx / per_axis;
 }
 
-// Shape, transfer and precision of the scheme the scene chose.
-void compile_scheme(Model& m, const SolverDef& sv) {
+// Shape, transfer, precision and contact spread of the scheme the scene chose.
+void compile_scheme(Model& m, const SolverDef& sv, const ContactDef& contact) {
   const int per_axis = int(std::lround(std::sqrt(double(m.ppc))));
   using S = SolverDef;
   S::Shape shape = sv.scheme == S::Scheme::paper ? S::Shape::gimp : S::Shape::quadratic;
@@ -153,6 +153,13 @@ void compile_scheme(Model& m, const SolverDef& sv) {
   // Eq. 16 is pure FLIP; flume's own FLIP runs keep a 0.1 % PIC share (scene_desc.hpp)
   ec.flip = sv.flip ? *sv.flip : sv.scheme == S::Scheme::paper ? 1.0 : 0.999;
   ec.lp_cells = 0.5 / per_axis;
+  // contact forces into P2G: the paper's shape functions, or flume's surface weights
+  using Spread = ContactDef::Spread;
+  const Spread spread = contact.spread                  ? *contact.spread
+                        : sv.scheme == S::Scheme::paper ? Spread::shape
+                                                        : Spread::surface;
+  m.engine.contact_spread =
+      spread == Spread::shape ? mpm::ContactSpread::shape : mpm::ContactSpread::surface;
   ec.gamma = sv.gamma;
   // grid_j smoothing on request: it removes the point-scale pressure modes of still water next
   // to walls (apic: 1.1 % mean / 8.8 % worst pressure error -> 0.3 % / 3.2 % at dx = 0.02), but
@@ -262,13 +269,6 @@ void compile_pistons(Model& m, const SceneDesc& desc, Extent& e) {
 void compile_bodies(Model& m, const SceneDesc& desc, Extent& e) {
   const FlumeDef& fl = *desc.flume;
   m.thickness = desc.contact.thickness ? *desc.contact.thickness : fl.dx;
-  // contact forces into P2G: the paper's shape functions, or flume's surface weights
-  using Spread = ContactDef::Spread;
-  const Spread spread = desc.contact.spread                              ? *desc.contact.spread
-                        : desc.solver.scheme == SolverDef::Scheme::paper ? Spread::shape
-                                                                         : Spread::surface;
-  m.engine.contact_spread =
-      spread == Spread::shape ? mpm::ContactSpread::shape : mpm::ContactSpread::surface;
   compile_pistons(m, desc, e);
   for (const WallDef& w : desc.walls) {
     BodyModel b;
@@ -386,9 +386,9 @@ void compile_time_step(Model& m, const SolverDef& sv, const Extent& e) {
   const S::StepLength length = sv.step_length ? *sv.step_length
                                : paper        ? S::StepLength::spacing
                                               : S::StepLength::cell;
-  m.step_length = length == S::StepLength::spacing ? m.spacing : h;
+  m.step_on_cell = length == S::StepLength::cell;
   m.step_sound_local = sv.step_sound ? *sv.step_sound == S::StepSound::local : !paper;
-  m.dt_acoustic = m.courant * m.step_length / m.sound_speed;
+  m.dt_acoustic = m.courant * m.step_length() / m.sound_speed;
   m.dt_contact = std::numeric_limits<double>::infinity();
   const double point_mass = m.rho0 * m.spacing * m.spacing;  // [kg/m]
   for (const BodyModel& b : m.bodies)
@@ -474,7 +474,7 @@ Model compile(const SceneDesc& desc) {
   if (desc.water.empty()) throw InputError(file_loc, "water: the scene has no water{} call");
   Extent e;
   compile_resolution(m, *desc.flume);
-  compile_scheme(m, desc.solver);
+  compile_scheme(m, desc.solver, desc.contact);
   compile_water(m, desc, e);
   compile_bodies(m, desc, e);
   compile_grid(m, *desc.flume, e);

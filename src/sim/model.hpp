@@ -77,7 +77,7 @@ struct Model {
   double courant = 0.4;           // kappa of Eq. 30
   double cfl = 0.3;               // velocity CFL
   double dt_acoustic = 0;         // [s] kappa h_s / Cs
-  double step_length = 0;         // [m] Eq. 30's h_s: the point spacing or the cell
+  bool step_on_cell = false;      // Eq. 30's h_s is the cell dx, else the point spacing
   bool step_sound_local = false;  // Eq. 30's Cs taken on the most compressed point plus |v|
   double dt_contact = 0;          // [s] kappa sqrt(m / k_n) over the bodies (inf if none)
   double dt_initial = 0;          // [s]
@@ -109,6 +109,7 @@ struct Model {
   double projection_flip = 0;   // [-] 0 = APIC, else the FLIP fraction
 
   int body_index(const std::string& name) const;
+  double step_length() const { return step_on_cell ? dx : spacing; }  // [m] Eq. 30's h_s
 };
 
 // Validates the scene as a whole and resolves every default. Throws InputError (with the file

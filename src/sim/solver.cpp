@@ -396,7 +396,7 @@ void Solver<T>::control_dt() {
   if (model_.step_sound_local) {
     const double J = std::clamp(st.min_J, 0.5, 1.0);
     const double c = model_.sound_speed * std::pow(J, -0.5 * (model_.engine.gamma - 1));
-    dt = std::min(dt, model_.courant * model_.step_length / (c + v));
+    dt = std::min(dt, model_.courant * model_.step_length() / (c + v));
   }
   if (model_.free_bodies) dt = std::min(dt, model_.courant * s_.world.stable_dt());
   set_dt(dt, v);

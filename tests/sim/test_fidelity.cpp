@@ -31,7 +31,7 @@ TEST_CASE("paper is the paper's scheme: pure FLIP, Eq. 30 on the point spacing, 
   CHECK(m.engine.contact_spread == mpm::ContactSpread::shape);
   CHECK_FALSE(m.step_sound_local);
   // Eq. 30: kappa h_s / Cs with h_s = dx / 3 at 9 points per cell
-  CHECK(m.step_length == doctest::Approx(0.02 / 3).epsilon(1e-12));
+  CHECK(m.step_length() == doctest::Approx(0.02 / 3).epsilon(1e-12));
   CHECK(m.dt_acoustic == doctest::Approx(0.4 * (0.02 / 3) / m.sound_speed).epsilon(1e-12));
 }
 
@@ -39,7 +39,7 @@ TEST_CASE("apic takes flume's choices: Eq. 30 on the cell and the local sound, s
   const Model m = model_of("solver { scheme = \"apic\" }");
   CHECK(m.engine.contact_spread == mpm::ContactSpread::surface);
   CHECK(m.step_sound_local);
-  CHECK(m.step_length == doctest::Approx(0.02).epsilon(1e-12));
+  CHECK(m.step_length() == doctest::Approx(0.02).epsilon(1e-12));
   CHECK(m.dt_acoustic == doctest::Approx(0.4 * 0.02 / m.sound_speed).epsilon(1e-12));
   // FLIP transfers under another scheme keep flume's 0.1 % PIC share
   CHECK(model_of("solver { scheme = \"apic\", transfer = \"flip\" }").engine.flip == 0.999);
@@ -50,7 +50,7 @@ TEST_CASE("each fidelity key switches one choice of paper to flume's") {
       "solver { scheme = \"paper\", flip = 0.999, step_length = \"cell\", step_sound = \"local\" }",
       "contact { spread = \"surface\" }");
   CHECK(m.engine.flip == 0.999);
-  CHECK(m.step_length == doctest::Approx(0.02).epsilon(1e-12));
+  CHECK(m.step_length() == doctest::Approx(0.02).epsilon(1e-12));
   CHECK(m.step_sound_local);
   CHECK(m.engine.contact_spread == mpm::ContactSpread::surface);
   // and back: apic with the paper's choices
@@ -58,7 +58,7 @@ TEST_CASE("each fidelity key switches one choice of paper to flume's") {
       "solver { scheme = \"apic\", step_length = \"spacing\", "
       "step_sound = \"rest\" }",
       "contact { spread = \"shape\" }");
-  CHECK(a.step_length == doctest::Approx(0.02 / 3).epsilon(1e-12));
+  CHECK(a.step_length() == doctest::Approx(0.02 / 3).epsilon(1e-12));
   CHECK_FALSE(a.step_sound_local);
   CHECK(a.engine.contact_spread == mpm::ContactSpread::shape);
 }

@@ -50,8 +50,9 @@ TEST_CASE("hard cases, short: a contact 100 times stiffer (k_n x 100)") {
 
 TEST_CASE("hard cases, short: without the contact's guard the dam break leaks into the wall") {
   // the cause the guard removes (couple/coupling.hpp): the same run with the spring-dashpot of
-  // Eqs. 28-29 alone puts points into the wall's core (measured: 47 with paper, 31 with apic),
-  // and the guarded run is otherwise the same flow (volume, no NaN, inside the flume)
+  // Eqs. 28-29 alone puts points into the wall's core (measured before paper took the paper's
+  // choices: 47 with paper, 31 with apic), and the guarded run is otherwise the same flow (volume,
+  // no NaN, inside the flume)
   for (const char* scheme : {"paper", "apic"}) {
     CAPTURE(scheme);
     const HardResult off = run_hard(dam_break_wall(scheme, false, 1, false));

@@ -58,7 +58,8 @@ std::vector<Rung> run_ladder(Validation& v, const Ladder& l, std::vector<std::ve
       for (double dx : dxs) {
         given.push_back({{"dx", num(dx)}, {"ppc", std::to_string(ppc)}});
       }
-    runs.push_back(v.run_variants(l.scene, fixed, given, "convergence_" + l.name + "_" + scheme));
+    const std::string folder = l.folder.empty() ? "convergence_" + l.name : l.folder;
+    runs.push_back(v.run_variants(l.scene, fixed, given, folder + "_" + scheme));
     std::size_t i = 0;
     for (int ppc : kLadderPpc)
       for (double dx : dxs) {

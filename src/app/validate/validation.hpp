@@ -52,11 +52,14 @@ struct Interrupted : std::runtime_error {
 // per cell, under each scheme of the options; its error against a reference beside each run's
 // wall time.
 struct Ladder {
-  std::string name;       // validate.json's "convergence_<name>", the figure's file
-  std::string scene;      // in the scene folder
-  Settings fixed;         // the scene's settings besides dx, ppc and the scheme
-  std::string quantity;   // what `value` measures, e.g. "R/d"
-  std::string reference;  // what the error is measured against, for the report
+  std::string name;   // validate.json's "convergence_<name>", the figure's file
+  std::string scene;  // in the scene folder
+  // the runs' folder under out/runs, one a scheme (<folder>_<scheme>); ladders over the same
+  // runs share it. Default: "convergence_<name>"
+  std::string folder;
+  Settings fixed;                           // the scene's settings besides dx, ppc and the scheme
+  std::string quantity;                     // what `value` measures, e.g. "R/d"
+  std::string reference;                    // what the error is measured against, for the report
   std::function<double(const Run&)> value;  // NaN when the run cannot give it
   // The reference value; NaN: the finest run (smallest dx, most points per cell) of the last
   // scheme of the options.
