@@ -13,6 +13,7 @@ local density = param("density", 500)   -- block density [kg/m^3]
 local gap     = param("gap", 0.05)       -- from the block's front face to the wall [m]
 local frames  = param("frames", true)
 local block   = param("block", true)    -- false: no block (the wall's force without it)
+local scheme  = param("scheme", "paper") -- paper, apic or projection
 
 local L, r = 2.5, 2e-3                   -- flume length, sphero-radius (contact{} default) [m]
 local draft = density / 1000 * (h + 2 * r)
@@ -34,4 +35,5 @@ if block then force { body = "block" } end
 runup  { body = "seawall" }
 -- run 1 s past the crest's arrival at the wall
 output { until_t = wave:arrival(L) + 1.0, every = 0.02, frames = frames }
+solver { scheme = scheme }
 render { region = { 1.5, 0.0, L, 0.5 }, field = "speed" }

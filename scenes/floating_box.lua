@@ -17,6 +17,9 @@ local every   = param("every", 0.01)    -- output interval [s]
 local frames  = param("frames", false)
 local fixed   = param("fixed", false)   -- hold the box where it starts (its buoyancy in forces.csv)
 local gn      = param("gn", 0.15)       -- the box's contact dashpot with the water (Table 2)
+-- paper or apic (the water meets the box through the contact springs) or projection
+-- (incompressible: the box is a moving solid boundary, two-way coupled in the pressure solve)
+local scheme  = param("scheme", "paper")
 
 local r = 2e-3  -- sphero-radius (contact{} default) [m]
 local draft = density / 1000 * (h + 2 * r)
@@ -26,9 +29,10 @@ local x0 = 0.5 * (L - b)
 flume  { length = L, height = d + h + 0.2, dx = dx, ppc = ppc }
 water  { depth = d }
 body   { name = "box", polygon = { {x0, z0}, {x0 + b, z0}, {x0 + b, z0 + h}, {x0, z0 + h} },
-         density = density, fixed = fixed, gn = gn }
+         density = density, fixed = fixed, gn = scheme ~= "projection" and gn or nil }
 force  { body = "box" }
 gauge  { x = 0.25 * x0, name = "left" }     -- the still level away from the box
 gauge  { x = L - 0.25 * x0, name = "right" }
 output { until_t = until_t, every = every, frames = frames }
+solver { scheme = scheme }
 render { region = { x0 - 0.3, d - 0.2, x0 + b + 0.3, d + 0.15 }, field = "pressure" }

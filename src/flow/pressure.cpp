@@ -50,6 +50,14 @@ double max_abs(const std::vector<double>& a) {
   return m;  // a maximum does not depend on the order
 }
 
+void BodyCoupling::apply(const std::vector<double>& x, double& fx, double& fz, double& mt) const {
+  fx = fz = mt = 0;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const double p = x[std::size_t(rows[k])];
+    fx += gx[k] * p, fz += gz[k] * p, mt += gt[k] * p;
+  }
+}
+
 void PressureSolver::multiply(const PoissonSystem& A, const std::vector<double>& x,
                               std::vector<double>& y) const {
   const std::size_t n = A.size();
@@ -62,6 +70,15 @@ void PressureSolver::multiply(const PoissonSystem& A, const std::vector<double>&
     if (A.left[i] >= 0) v += A.ax[std::size_t(A.left[i])] * x[std::size_t(A.left[i])];
     if (A.down[i] >= 0) v += A.az[std::size_t(A.down[i])] * x[std::size_t(A.down[i])];
     y[i] = v;
+  }
+  // + rho G^T M^-1 G x per free body (a few hundred rows each, in a fixed order)
+  for (const BodyCoupling& b : A.bodies) {
+    double fx, fz, mt;
+    b.apply(x, fx, fz, mt);
+    const double ax = b.rho * b.inv_mass * fx, az = b.rho * b.inv_mass * fz,
+                 at = b.rho * b.inv_inertia * mt;
+    for (std::size_t k = 0; k < b.rows.size(); ++k)
+      y[std::size_t(b.rows[k])] += b.gx[k] * ax + b.gz[k] * az + b.gt[k] * at;
   }
 }
 

@@ -21,16 +21,32 @@
 
 namespace flume::flow {
 
+// A free rigid body in the system (Batty, Bertails & Bridson 2007, Sec. 5): the pressure of the
+// water cells on its faces is its force, F = G p with G's column of row c the body's covered
+// length of c's faces times their outward normal and its moment arm, (n, r x n) h blocked; its
+// velocity change dt M^-1 G p moves those faces, and their flux adds rho G^T M^-1 G to the
+// operator: symmetric positive semi-definite, so CG still applies, and the body's inertia and
+// the water's added mass are solved together (no added-mass instability for light bodies).
+struct BodyCoupling {
+  std::vector<int> rows;                 // the water cells next to the body's faces
+  std::vector<double> gx, gz, gt;        // [m, m, m^2] per row: G's entries (force, moment)
+  double inv_mass = 0, inv_inertia = 0;  // [m/kg, m/(kg m^2)] per metre of width
+  double rho = 1000;                     // [kg/m^3] the water's density
+  // F = G x for a pressure x: force [N/m] x, z and moment [N m/m]
+  void apply(const std::vector<double>& x, double& fx, double& fz, double& mt) const;
+};
+
 // The system in compressed form: cells 0..n-1 in row-major order (x fastest).
 struct PoissonSystem {
-  std::vector<double> diag;  // [-] sum of the face weights (+ w/theta at the surface)
-  std::vector<double> ax;    // [-] -w of the face to the +x neighbour (0 if none)
-  std::vector<double> az;    // [-] -w of the face to the +z neighbour (0 if none)
-  std::vector<int> right;    // index of the +x neighbour or -1
-  std::vector<int> up;       // index of the +z neighbour or -1
-  std::vector<int> left;     // index of the -x neighbour or -1
-  std::vector<int> down;     // index of the -z neighbour or -1
-  std::vector<double> rhs;   // [Pa]
+  std::vector<BodyCoupling> bodies;  // free bodies coupled in (empty: the water alone)
+  std::vector<double> diag;          // [-] sum of the face weights (+ w/theta at the surface)
+  std::vector<double> ax;            // [-] -w of the face to the +x neighbour (0 if none)
+  std::vector<double> az;            // [-] -w of the face to the +z neighbour (0 if none)
+  std::vector<int> right;            // index of the +x neighbour or -1
+  std::vector<int> up;               // index of the +z neighbour or -1
+  std::vector<int> left;             // index of the -x neighbour or -1
+  std::vector<int> down;             // index of the -z neighbour or -1
+  std::vector<double> rhs;           // [Pa]
   std::size_t size() const { return diag.size(); }
   void resize(std::size_t n);
 };

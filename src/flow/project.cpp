@@ -97,11 +97,37 @@ void Projection<T>::project(double dt) {
       sys_.diag[r] = diag;
       sys_.rhs[r] = -scale * S;
     }
+  couple_rows(dt);
   stats_.solve = pcg_.solve(sys_, pvec_, cfg_.tolerance, cfg_.max_iterations);
   // --- pressure back to the cells, the update u = u* - dt/rho grad p ----------------------
   std::fill(pcell_.begin(), pcell_.end(), 0.0);
   for (std::size_t c = 0; c < pcell_.size(); ++c)
     if (index_[c] >= 0) pcell_[c] = pvec_[std::size_t(index_[c])];
+  // the free bodies' velocity change, F = G p, and their faces moving with it
+  for (std::size_t c = 0; c < sys_.bodies.size(); ++c) {
+    const BodyCoupling& bc = sys_.bodies[c];
+    const FreeBody& fb = free_[c];
+    double fx, fz, mt;
+    bc.apply(pvec_, fx, fz, mt);
+    BodyKick& kick = kicks_[std::size_t(fb.index)];
+    kick.dv = dt * fb.inv_mass * (Vec2(fx, fz) + fb.f_static);
+    kick.domega = dt * fb.inv_inertia * (mt + fb.m_static);
+    auto move = [&](FaceField& F, int nfx, int nfz, auto index, double ox, double oz, int comp) {
+      for (int k = 0; k < nfz; ++k)
+        for (int i = 0; i < nfx; ++i) {
+          const std::size_t f = std::size_t(index(i, k));
+          if (F.body[f] != fb.index) continue;
+          const Vec2 r = Vec2(g_.x0 + (i + ox) * h, g_.z0 + (k + oz) * h) - fb.centroid;
+          const Vec2 dv = kick.dv + kick.domega * Vec2(-r.y(), r.x());
+          F.solid_v[f] += comp == 0 ? dv.x() : dv.y();
+        }
+    };
+    move(
+        u_, nx + 1, nz, [&](int i, int k) { return g_.uface(i, k); }, 0.0, 0.5, 0);
+    move(
+        w_, nx, nz + 1, [&](int i, int k) { return g_.wface(i, k); }, 0.5, 0.0, 1);
+  }
+  sys_.bodies.clear();  // the volume correction moves the points only, not the bodies
   const double g = dt / (rho * h);
   // one face between cells a (low side) and b (high side); either may be outside (-1)
   each_face(g_, u_, w_, [&](FaceField& F, std::size_t f, int a, int b) {
@@ -138,6 +164,76 @@ void Projection<T>::project(double dt) {
   double area = 0;
   for (std::size_t c = 0; c < vol_.size(); ++c) area += std::min(vol_[c], 1 - cell_solid_[c]);
   stats_.water_area = area * h * h;
+}
+
+template <class T>
+void Projection<T>::couple(std::span<const dem::RigidBody> bodies) {
+  free_.clear();
+  kicks_.assign(bodies.size(), BodyKick{});
+  for (std::size_t b = 0; b < bodies.size(); ++b)
+    if (bodies[b].is_free())
+      free_.push_back({&bodies[b], int(b), bodies[b].position(), bodies[b].inv_mass(),
+                       bodies[b].inv_inertia()});
+}
+
+// G of each free body (pressure.hpp): every water cell's faces that the body covers, as loads()
+// integrates them, so the force that moves the body is the force forces.csv reports.
+template <class T>
+void Projection<T>::couple_rows(double) {
+  sys_.bodies.assign(free_.size(), BodyCoupling{});
+  if (free_.empty()) return;
+  std::vector<int> slot(kicks_.size(), -1);
+  for (std::size_t c = 0; c < free_.size(); ++c) {
+    slot[std::size_t(free_[c].index)] = int(c);
+    sys_.bodies[c].inv_mass = free_[c].inv_mass;
+    sys_.bodies[c].inv_inertia = free_[c].inv_inertia;
+    sys_.bodies[c].rho = cfg_.rho0;
+  }
+  const double h = g_.h;
+  for (int k = 0; k < g_.nz; ++k)
+    for (int i = 0; i < g_.nx; ++i) {
+      const int row = index_[std::size_t(g_.cell(i, k))];
+      if (row < 0) continue;
+      const double xc = g_.x0 + (i + 0.5) * h, zc = g_.z0 + (k + 0.5) * h;
+      struct Side {
+        const FaceField* F;
+        int f;
+        double nx, nz, fx, fz;
+      };
+      const Side sides[4] = {{&u_, g_.uface(i, k), -1, 0, xc - 0.5 * h, zc},
+                             {&u_, g_.uface(i + 1, k), 1, 0, xc + 0.5 * h, zc},
+                             {&w_, g_.wface(i, k), 0, -1, xc, zc - 0.5 * h},
+                             {&w_, g_.wface(i, k + 1), 0, 1, xc, zc + 0.5 * h}};
+      for (const Side& sd : sides) {
+        const int b = sd.F->body[std::size_t(sd.f)];
+        if (b < 0 || std::size_t(b) >= slot.size() || slot[std::size_t(b)] < 0) continue;
+        const double a = h * sd.F->blocked[std::size_t(sd.f)];  // [m]
+        if (!(a > 0)) continue;
+        BodyCoupling& bc = sys_.bodies[std::size_t(slot[std::size_t(b)])];
+        const Vec2 r = Vec2(sd.fx, sd.fz) - free_[std::size_t(slot[std::size_t(b)])].centroid;
+        if (bc.rows.empty() || bc.rows.back() != row) {
+          bc.rows.push_back(row);
+          bc.gx.push_back(0), bc.gz.push_back(0), bc.gt.push_back(0);
+        }
+        bc.gx.back() += a * sd.nx;
+        bc.gz.back() += a * sd.nz;
+        bc.gt.back() += a * (r.x() * sd.nz - r.y() * sd.nx);
+        FreeBody& fb = free_[std::size_t(slot[std::size_t(b)])];
+        const double dp = surface_offset(*fb.body, xc, zc, sd.nx, sd.nz);
+        fb.f_static += a * dp * Vec2(sd.nx, sd.nz);
+        fb.m_static += a * dp * (r.x() * sd.nz - r.y() * sd.nx);
+      }
+    }
+  // the static part moves the faces too: its flux on the right-hand side, -rho G^T M^-1 f_static
+  for (std::size_t c = 0; c < free_.size(); ++c) {
+    const BodyCoupling& bc = sys_.bodies[c];
+    const FreeBody& fb = free_[c];
+    const double ax = fb.inv_mass * fb.f_static.x(), az = fb.inv_mass * fb.f_static.y(),
+                 at = fb.inv_inertia * fb.m_static;
+    for (std::size_t k = 0; k < bc.rows.size(); ++k)
+      sys_.rhs[std::size_t(bc.rows[k])] -=
+          cfg_.rho0 * (bc.gx[k] * ax + bc.gz[k] * az + bc.gt[k] * at);
+  }
 }
 
 // The volume correction (projection.hpp): the same operator, the right-hand side of the target
@@ -209,6 +305,10 @@ void Projection<T>::extrapolate() {
 }
 
 template void Projection<float>::project(double);
+template void Projection<float>::couple(std::span<const dem::RigidBody>);
+template void Projection<double>::couple(std::span<const dem::RigidBody>);
+template void Projection<float>::couple_rows(double);
+template void Projection<double>::couple_rows(double);
 template void Projection<double>::project(double);
 template void Projection<float>::extrapolate();
 template void Projection<float>::volume_shift(double);

@@ -386,6 +386,24 @@ void Projection<T>::transfer_to_points(Points& p, double dt,
   stats_.pushed = pushed;
 }
 
+// The pressure a water cell's face passes to a body is the cell's, taken at its centre; the
+// body's surface lies up to a cell further along the face's normal n, and a horizontal surface
+// inside a cell would feel the pressure up to half a cell too deep: a floating box's buoyancy
+// then jumps as its bottom crosses a cell boundary (at dx 0.01 m, +-6 % of a 0.2 m box's weight,
+// and the box floats up to 2 mm off its draft). The hydrostatic difference to the surface,
+// rho g . n delta (delta the signed distance from the centre to the dilated surface: negative
+// where the centre of a cell that is still water lies inside the solid), is added; it is zero on
+// a vertical face, where the force is horizontal.
+template <class T>
+double Projection<T>::surface_offset(const dem::RigidBody& b, double xc, double zc, double nx,
+                                     double nz) const {
+  const double gn = cfg_.gravity.x() * nx + cfg_.gravity.y() * nz;
+  if (gn == 0) return 0;
+  const double delta =
+      std::clamp(b.posed().query(Vec2(xc, zc)).distance - b.posed().sphero_radius(), -g_.h, g_.h);
+  return cfg_.rho0 * gn * delta;
+}
+
 template <class T>
 void Projection<T>::loads(std::span<const dem::RigidBody> bodies,
                           std::vector<FlowLoad>& out) const {
@@ -410,7 +428,8 @@ void Projection<T>::loads(std::span<const dem::RigidBody> bodies,
       for (const Side& s : sides) {
         const int b = s.F->body[std::size_t(s.f)];
         if (b < 0) continue;
-        const double a = p * h * s.F->blocked[std::size_t(s.f)];  // [N/m]
+        const double dp = surface_offset(bodies[std::size_t(b)], xc, zc, s.nx, s.nz);
+        const double a = (p + dp) * h * s.F->blocked[std::size_t(s.f)];  // [N/m]
         const Vec2 F(a * s.nx, a * s.nz);
         const Vec2 r = Vec2(s.fx, s.fz) - bodies[std::size_t(b)].position();
         out[std::size_t(b)].force += F;

@@ -77,6 +77,12 @@ struct FlowStats {
   long pushed = 0;        // points put back out of a solid this step
 };
 
+// A free body's velocity change from the water's pressure over one projection.
+struct BodyKick {
+  Vec2 dv{0, 0};      // [m/s] dt F / m
+  double domega = 0;  // [rad/s] dt M / I
+};
+
 struct FlowLoad {
   Vec2 force{0, 0};   // [N/m] pressure force of the water on the body
   double torque = 0;  // [N m/m] about the body's centroid
@@ -95,7 +101,13 @@ class Projection {
   void solids(std::span<const dem::RigidBody> bodies);
   void transfer_to_grid(const Points& p);
   void add_forces(double dt);
+  // The free bodies that project() moves with the water (two-way coupled, pressure.hpp's
+  // BodyCoupling): their velocity at the start of project() must be the one they would have
+  // without the water (v + dt (g + other forces)), the velocity solids() put on their faces.
+  void couple(std::span<const dem::RigidBody> bodies);
   void project(double dt);
+  // per body (bodies' order) the velocity change of the last project(); zero if not free
+  const std::vector<BodyKick>& kicks() const { return kicks_; }
   void extrapolate();
   void transfer_to_points(Points& p, double dt, std::span<const dem::RigidBody> bodies);
 
@@ -148,6 +160,18 @@ class Projection {
   std::vector<double> pvec_;          // [Pa] unknowns (warm start)
   std::vector<double> qcell_, qvec_;  // [Pa] the volume correction's potential (warm start)
   SolveStats shift_solve_;
+  struct FreeBody {
+    const dem::RigidBody* body;
+    int index;      // in the bodies' order
+    Vec2 centroid;  // [m]
+    double inv_mass, inv_inertia;
+    Vec2 f_static{0, 0};  // [N/m] the hydrostatic offsets of its faces (surface_offset)
+    double m_static = 0;  // [N m/m]
+  };
+  double surface_offset(const dem::RigidBody& b, double xc, double zc, double nx, double nz) const;
+  std::vector<FreeBody> free_;
+  std::vector<BodyKick> kicks_;
+  void couple_rows(double dt);
   std::vector<double> ustar_, wstar_;
   PoissonSystem sys_;
   PressureSolver pcg_;

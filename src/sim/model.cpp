@@ -316,11 +316,6 @@ void compile_bodies(Model& m, const SceneDesc& desc, Extent& e) {
     b.contact = resolve_contact(d.contact, desc.contact, m.thickness);
     b.loc = d.loc;
     m.free_bodies = m.free_bodies || !d.fixed;
-    if (m.projection && !d.fixed)
-      throw InputError(d.loc,
-                       "body.fixed: scheme \"projection\" does not move free bodies yet "
-                       "(they need the two-way coupled solve); use scheme \"paper\" or "
-                       "\"apic\", or fixed = true");
     m.bodies.push_back(std::move(b));
   }
   // the bodies force{} and runup{} read

@@ -163,9 +163,12 @@ void Solver<T>::step_projection() {
   PhaseClock lap(profile_);
   flow::Projection<T>& flow = s_.flow;
   // 0. (the points are sorted at the end of each step, for its contacts, and in prime())
-  // 1. kinematic drivers, then the bodies as solid faces at their pose and velocity at t
+  // 1. kinematic drivers, free bodies at their velocity without the water, then the bodies as
+  // solid faces at their pose and that velocity
   drive_bodies();
+  if (model_.free_bodies) predict_free_bodies(dt);
   flow.solids(s_.world.bodies());
+  flow.couple(s_.world.bodies());
   lap(Phase::drivers);
   // 2. P2G: APIC momentum onto the staggered faces, the points' volume onto the cells
   flow.transfer_to_grid(s_.mpm.points());
@@ -176,7 +179,9 @@ void Solver<T>::step_projection() {
   // 4. pressure solve and projection; the bodies' pressure loads
   project(dt);
   lap(Phase::solve);
-  // 5. G2P: velocities back to the points, points moved and kept out of the solids
+  // 5. the free bodies moved with their velocity at t + dt; G2P: velocities back to the points,
+  // points moved and kept out of the solids at their new poses
+  if (model_.free_bodies) move_free_bodies(dt);
   flow.transfer_to_points(s_.mpm.points(), dt, s_.world.bodies());
   s_.mpm.moved();
   lap(Phase::g2p);
@@ -235,6 +240,7 @@ void Solver<T>::prime() {
     s_.mpm.bin();
     drive_bodies();
     s_.flow.solids(s_.world.bodies());
+    s_.flow.couple(s_.world.bodies());
     s_.flow.transfer_to_grid(s_.mpm.points());
     // the pressure at t = 0: the projection of the first step (the points are not moved), after
     // a projection of the transferred velocity alone, so that the initial field's own discrete
@@ -242,8 +248,17 @@ void Solver<T>::prime() {
     const double dt = s_.dt;
     s_.flow.project(dt);
     s_.flow.extrapolate();
+    // the free bodies enter the second as in a step, at their velocity without the water (their
+    // support at t = 0 is part of the pressure), but keep their own velocity: this takes no step
+    const std::vector<FreeStart> start =
+        model_.free_bodies ? predict_free_bodies(dt) : std::vector<FreeStart>{};
+    if (model_.free_bodies) s_.flow.solids(s_.world.bodies()), s_.flow.couple(s_.world.bodies());
     s_.flow.add_forces(dt);
     project(dt);
+    for (std::size_t b = 0; b < start.size(); ++b) {
+      dem::RigidBody& body = s_.world.body(int(b));
+      if (body.is_free()) body.set_velocity(start[b].v, start[b].omega);
+    }
     contacts();
     return;
   }
@@ -316,6 +331,76 @@ void Solver<T>::contacts() {
   }
 }
 
+// Whether a free body's dilated surface comes within `margin` [m] of another body's: a vertex of
+// either within margin of the other's dilated surface (the contact test of dem::World).
+template <class T>
+bool Solver<T>::free_body_near(double margin) const {
+  const int n = s_.world.size();
+  auto close = [&](const dem::PosedShape& a, const dem::PosedShape& b) {
+    const double reach = a.sphero_radius() + b.sphero_radius() + margin;
+    for (const Vec2& q : a.vertices()) {
+      dem::PointQuery near;
+      if (b.query(q, reach, near) && near.distance < reach) return true;
+    }
+    return false;
+  };
+  for (int i = 0; i < n; ++i) {
+    const dem::RigidBody& a = s_.world.body(i);
+    if (!a.is_free()) continue;
+    for (int j = 0; j < n; ++j) {
+      if (j == i) continue;
+      const dem::RigidBody& b = s_.world.body(j);
+      if (close(a.posed(), b.posed()) || close(b.posed(), a.posed())) return true;
+    }
+  }
+  return false;
+}
+
+// v* = v + dt (g + F/m), omega* = omega + dt M/I with F, M the body-body contacts at t
+// (symplectic Euler; the water's pressure impulse is added by the coupled projection). Returns
+// every body's velocity before the prediction.
+template <class T>
+std::vector<typename Solver<T>::FreeStart> Solver<T>::predict_free_bodies(double dt) {
+  std::vector<FreeStart> before(std::size_t(s_.world.size()));
+  s_.world.clear_forces();
+  s_.world.collide();
+  const Vec2 g = s_.world.gravity();
+  for (int b = 0; b < s_.world.size(); ++b) {
+    dem::RigidBody& body = s_.world.body(b);
+    before[std::size_t(b)] = {body.velocity(), body.omega()};
+    if (!body.is_free()) continue;
+    body.set_velocity(body.velocity() + dt * (g + body.force() * body.inv_mass()),
+                      body.omega() + dt * body.torque() * body.inv_inertia());
+  }
+  return before;
+}
+
+// v_{n+1} = v* + dt F_water / m (the projection's kick), x_{n+1} = x_n + dt v_{n+1}.
+template <class T>
+void Solver<T>::move_free_bodies(double dt) {
+  const std::vector<flow::BodyKick>& kicks = s_.flow.kicks();
+  for (int b = 0; b < s_.world.size(); ++b) {
+    dem::RigidBody& body = s_.world.body(b);
+    if (!body.is_free() || std::size_t(b) >= kicks.size()) continue;
+    const flow::BodyKick& k = kicks[std::size_t(b)];
+    const Vec2 v = body.velocity() + k.dv;
+    const double w = body.omega() + k.domega;
+    const Vec2 x = body.position() + dt * v;
+    const double a = body.angle() + dt * w;
+    if (!x.allFinite() || !std::isfinite(a) || !v.allFinite() || !std::isfinite(w)) {
+      char buf[240];
+      std::snprintf(buf, sizeof buf,
+                    "step %lld, t = %.6f s: body \"%s\": its state is no longer finite in phase "
+                    "solve (the water's impulse %.3g, %.3g m/s); likely cause: the step is too "
+                    "long for the flow: lower solver.cfl (now %.3g)",
+                    s_.step, s_.t, body.name().c_str(), k.dv.x(), k.dv.y(), model_.projection_cfl);
+      throw NumericalError(buf);
+    }
+    body.set_velocity(v, w);
+    body.set_pose(x, a);
+  }
+}
+
 template <class T>
 void Solver<T>::integrate_bodies() {
   if (!model_.free_bodies) return;
@@ -353,6 +438,10 @@ void Solver<T>::control_dt_projection() {
   }
   double dt = model_.projection_cfl * std::sqrt(model_.dx / kGravity);
   if (v > 0) dt = std::min(dt, model_.projection_cfl * model_.dx / v);
+  // the body-body contacts are explicit: their spring's period bounds the step while a free body
+  // is within reach of another (two cells, or two steps at their speeds)
+  if (model_.free_bodies && free_body_near(2 * model_.dx + 2 * dt * v))
+    dt = std::min(dt, model_.courant * s_.world.stable_dt());
   set_dt(dt, v);
 }
 

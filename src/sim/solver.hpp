@@ -61,6 +61,15 @@ class Solver {
   void drive_bodies();
   void contacts();
   void integrate_bodies();
+  // the incompressible scheme's free bodies (step_projection): their velocity without the water,
+  // and after the projection their velocity with it and their new pose
+  struct FreeStart {
+    Vec2 v{0, 0};
+    double omega = 0;
+  };
+  std::vector<FreeStart> predict_free_bodies(double dt);
+  void move_free_bodies(double dt);
+  bool free_body_near(double margin) const;
   void control_dt();
   void check_health();
   void control_dt_projection();

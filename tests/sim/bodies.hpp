@@ -68,8 +68,9 @@ struct BoxRun {
 struct HeaveSeries {
   std::vector<double> t, z;  // [s], [m]
 };
-inline HeaveSeries box_heave_series(const std::string& dx) {
-  BoxRun r(BoxRun::scene({{"L", "4.0"}, {"dx", dx}, {"offset", "0.01"}, {"every", "0.005"}}));
+inline HeaveSeries box_heave_series(const std::string& dx, const std::string& scheme = "paper") {
+  BoxRun r(BoxRun::scene(
+      {{"L", "4.0"}, {"dx", dx}, {"offset", "0.01"}, {"every", "0.005"}, {"scheme", scheme}}));
   HeaveSeries s{{0}, {r.box().position().y()}};
   for (int i = 1; i <= 400; ++i) {
     r.run_until(0.005 * i);
@@ -78,8 +79,9 @@ inline HeaveSeries box_heave_series(const std::string& dx) {
   }
   return s;
 }
-inline std::optional<HeaveDecay> box_heave(const std::string& dx) {
-  const HeaveSeries s = box_heave_series(dx);
+inline std::optional<HeaveDecay> box_heave(const std::string& dx,
+                                           const std::string& scheme = "paper") {
+  const HeaveSeries s = box_heave_series(dx, scheme);
   return heave_decay(s.t, s.z);
 }
 

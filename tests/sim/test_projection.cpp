@@ -131,16 +131,6 @@ TEST_CASE("projection: a weakly compressible key is refused by name") {
   std::filesystem::remove(f);
 }
 
-TEST_CASE("projection: free bodies are refused, naming the scheme") {
-  SceneDesc desc = test::still_water(0.6, 0.2, 0.02, SolverDef::Scheme::projection, 0.1);
-  BodyDef b;
-  b.polygon = {Vec2(0.2, 0.3), Vec2(0.3, 0.3), Vec2(0.3, 0.35), Vec2(0.2, 0.35)};
-  b.fixed = false;
-  b.name = "box";
-  desc.bodies.push_back(b);
-  CHECK_THROWS_WITH_AS(compile(desc), doctest::Contains("projection"), InputError);
-}
-
 TEST_CASE("projection: the same scene gives the same numbers whatever the thread count") {
   auto run = [](int threads) {
     omp_set_num_threads(threads);

@@ -1,5 +1,5 @@
-// Validation case "bodies": free bodies moved by the water (scheme paper; the projection
-// scheme does not move free bodies).
+// Validation case "bodies": free bodies moved by the water, each part under the schemes paper
+// (contact springs) and projection (the body two-way coupled in the pressure solve).
 //   draft   a box floating in still water (scenes/floating_box.lua), densities 300-800 kg/m^3:
 //           its mean draft against Archimedes
 //   heave   the same box released 10 mm below its draft, over a dx ladder: period, damping
@@ -58,7 +58,15 @@ std::vector<double> still_level(const Run& r, const std::vector<double>& t) {
   return out;
 }
 
-void draft_part(Validation& v) {
+// "" under paper, "_projection" under projection: the results' and figures' names
+std::string tag(const std::string& scheme) {
+  return scheme == "paper" ? "" : "_" + scheme;
+}
+std::string who(const std::string& scheme) {
+  return scheme == "paper" ? "bodies" : "bodies (" + scheme + ")";
+}
+
+void draft_part(Validation& v, const std::string& scheme) {
   const double dx = v.opt.quick ? 0.02 : 0.01, until = 1.5;
   std::vector<Settings> given;
   std::vector<double> rhos;
@@ -66,11 +74,14 @@ void draft_part(Validation& v) {
     rhos.push_back(rho);
     given.push_back({{"density", std::to_string(rho)}});
   }
-  const std::vector<Run> runs =
-      v.run_variants("floating_box.lua",
-                     {{"L", "1.0"}, {"dx", num(dx)}, {"until_t", num(until)}, {"every", "0.02"}},
-                     given, "bodies_draft_" + num(dx));
-  v.md += text::draft_intro(dx, until);
+  const std::vector<Run> runs = v.run_variants("floating_box.lua",
+                                               {{"L", "1.0"},
+                                                {"dx", num(dx)},
+                                                {"until_t", num(until)},
+                                                {"every", "0.02"},
+                                                {"scheme", scheme}},
+                                               given, "bodies_draft_" + num(dx) + tag(scheme));
+  v.md += text::draft_intro(dx, until, scheme);
   std::vector<std::vector<std::string>> rows;
   json::Value js = json::Value::array();
   double worst = 0, cost = 0;
@@ -102,13 +113,13 @@ void draft_part(Validation& v) {
   }
   v.md += md_table({"density [kg/m^3]", "draft [mm]", "Archimedes [mm]", "error", "cost"}, rows);
   v.md += "\nWorst error " + pct(worst) + "; " + num(cost, 3) + " s of runs.\n\n";
-  v.results["bodies_draft"] = {{"dx", dx}, {"runs", js}, {"worst_error_pct", worst}};
-  v.criterion(all && worst <= kDraftTol, "bodies: the draft within " + num(kDraftTol) +
+  v.results["bodies_draft" + tag(scheme)] = {{"dx", dx}, {"runs", js}, {"worst_error_pct", worst}};
+  v.criterion(all && worst <= kDraftTol, who(scheme) + ": the draft within " + num(kDraftTol) +
                                              " % of Archimedes, densities 300-800 (dx " + num(dx) +
                                              " m; worst " + pct(worst) + ")");
 }
 
-void heave_part(Validation& v) {
+void heave_part(Validation& v, const std::string& scheme) {
   const std::vector<double> dxs = dx_ladder(v.opt);
   // the reference: the rectangle the water sees (the dilated box, its rounded corners left
   // out: 1e-4 of its area) in d = 0.3 m, its mass the box's
@@ -120,21 +131,25 @@ void heave_part(Validation& v) {
   const auto rd = heave_decay(ref.t, ref.z);
   if (!rd) throw Error("the linear heave decay has fewer than four extrema");
   const double T_inf = 2 * kPi * std::sqrt((mass + ref.added_mass_inf) / (kRho * kGravity * kBoxW));
-  v.md +=
-      text::heave_intro({T, mass, ref.added_mass_inf, T_inf, nat.omega, nat.period, nat.added_mass,
-                         nat.damping, nat.zeta, rd->period, rd->period_damped, rd->zeta});
+  if (scheme == "paper")
+    v.md += text::heave_intro({T, mass, ref.added_mass_inf, T_inf, nat.omega, nat.period,
+                               nat.added_mass, nat.damping, nat.zeta, rd->period, rd->period_damped,
+                               rd->zeta});
+  else
+    v.md += text::projection_part("Floating box: free heave decay");
   std::vector<Settings> given;
   for (double dx : dxs) given.push_back({{"dx", num(dx)}});
   const std::vector<Run> runs = v.run_variants("floating_box.lua",
                                                {{"offset", num(kOffset)},
                                                 {"L", num(kHeaveL)},
                                                 {"until_t", num(kHeaveEnd)},
-                                                {"every", "0.005"}},
-                                               given, "bodies_heave");
+                                                {"every", "0.005"},
+                                                {"scheme", scheme}},
+                                               given, "bodies_heave" + tag(scheme));
   // the equilibrium: Archimedes' draft below the still level, which ends 0.204 m x 10 mm / L
   // lower than it started (the box started deeper) [m]
   const double z_eq = kBoxDepth - kBoxW * kOffset / kHeaveL - T + 0.5 * kBoxHeight;
-  Figure f{"Free heave decay of the floating box (density 500)",
+  Figure f{"Free heave decay of the floating box (density 500), scheme " + scheme,
            "t [s]",
            "z - z_eq (Archimedes) [mm]",
            {},
@@ -222,8 +237,8 @@ void heave_part(Validation& v) {
   }
   v.md += "\n";
   v.md += text::heave_convergence(period_err, dxs, shrinks, order, limit, rd->period);
-  v.md += v.figure(f, "bodies_heave.png");
-  v.results["bodies_heave"] = {
+  v.md += v.figure(f, "bodies_heave" + tag(scheme) + ".png");
+  v.results["bodies_heave" + tag(scheme)] = {
       {"reference",
        {{"method", "Black, Mei & Bray (1971) eigenfunctions, Cummins (1962) free decay"},
         {"period", rd->period},
@@ -239,13 +254,13 @@ void heave_part(Validation& v) {
       {"observed_order", order},
       {"richardson_period", limit}};
   const std::string conv_what =
-      "bodies: the heave period's error against linear theory shrinks as dx halves";
+      who(scheme) + ": the heave period's error against linear theory shrinks as dx halves";
   if (decayed.size() < 2)
     v.md += "- not judged (fewer than two cells with a readable decay): " + conv_what + "\n";
   else
     v.criterion(shrinks, conv_what);
   const bool fine = !v.opt.quick && js.size() == dxs.size() && js.back().at("decay").get<bool>();
-  const std::string what = "bodies: heave period within " + num(kPeriodTol) +
+  const std::string what = who(scheme) + ": heave period within " + num(kPeriodTol) +
                            " % and damping ratio within " + num(kZetaTol) +
                            " % of linear theory at dx 0.005 m";
   if (!fine) {
@@ -260,8 +275,9 @@ void heave_part(Validation& v) {
   for (const json::Value& run : js)
     if (run.at("dx").get<double>() == 0.01 && run.at("decay").get<bool>())
       v.criterion(std::abs(run.at("equilibrium_error_mm").get<double>()) <= 0.02 * 1000 * T,
-                  "bodies: the heave decay's equilibrium within 2 % of the draft of Archimedes "
-                  "(dx 0.01 m)");
+                  who(scheme) +
+                      ": the heave decay's equilibrium within 2 % of the draft of Archimedes "
+                      "(dx 0.01 m)");
 }
 
 // One debris run read: the block's path against the wall, the wall's force.
@@ -302,21 +318,28 @@ DebrisResult read_debris(const Run& r, double dx) {
   return d;
 }
 
-void debris_part(Validation& v) {
+void debris_part(Validation& v, const std::string& scheme) {
   const std::vector<double> dxs = dx_ladder(v.opt);
   std::vector<Settings> given;
   for (double dx : dxs)
     for (const char* block : {"true", "false"})
       given.push_back({{"dx", num(dx)}, {"block", block}});
   const std::vector<Run> runs =
-      v.run_variants("debris_seawall.lua", {{"frames", "false"}}, given, "bodies_debris");
-  v.md += text::debris_intro();
-  Figure force{"Seawall force, H/d = 0.4, with and without the block",
+      v.run_variants("debris_seawall.lua", {{"frames", "false"}, {"scheme", scheme}}, given,
+                     "bodies_debris" + tag(scheme));
+  v.md += scheme == "paper"
+              ? text::debris_intro()
+              : text::projection_part("Debris: a floating block carried onto the seawall");
+  Figure force{"Seawall force, H/d = 0.4, with and without the block, scheme " + scheme,
                "t [s]",
                "Fx [N/m]",
                {},
                "set key top left"};
-  Figure gap{"The block's gap to the wall", "t [s]", "gap [mm]", {}, "set key bottom left"};
+  Figure gap{"The block's gap to the wall, scheme " + scheme,
+             "t [s]",
+             "gap [mm]",
+             {},
+             "set key bottom left"};
   std::vector<std::vector<std::string>> rows;
   json::Value js = json::Value::array();
   bool never_through = true;
@@ -365,22 +388,23 @@ void debris_part(Validation& v) {
       rows);
   v.md += "\n";
   v.md += text::debris_findings(js);
-  v.md += v.figure(force, "bodies_debris_force.png");
-  v.md += v.figure(gap, "bodies_debris_gap.png");
-  v.results["bodies_debris"] = js;
+  v.md += v.figure(force, "bodies_debris_force" + tag(scheme) + ".png");
+  v.md += v.figure(gap, "bodies_debris_gap" + tag(scheme) + ".png");
+  v.results["bodies_debris" + tag(scheme)] = js;
   v.criterion(never_through,
-              "bodies: the block never passes the wall's face (its overlap with the "
-              "wall below the sphero-radius) and no water point leaks into a body, "
-              "every dx");
+              who(scheme) +
+                  ": the block never passes the wall's face (its overlap with the "
+                  "wall below the sphero-radius) and no water point leaks into a body, "
+                  "every dx");
 }
 
 }  // namespace
 
 void case_bodies(Validation& v) {
   v.md += text::bodies_intro();
-  draft_part(v);
-  heave_part(v);
-  debris_part(v);
+  for (const char* scheme : {"paper", "projection"}) draft_part(v, scheme);
+  for (const char* scheme : {"paper", "projection"}) heave_part(v, scheme);
+  for (const char* scheme : {"paper", "projection"}) debris_part(v, scheme);
 }
 
 }  // namespace flume::app

@@ -225,17 +225,28 @@ std::string dam_break_pressure_intro(double H, double dx, double tb, double pb) 
 namespace flume::app::text {
 
 std::string bodies_intro() {
-  return "## Free bodies (scheme paper)\n\n"
-         "Rigid bodies moved by gravity and the water's contact forces (Ren et al. Eqs. 28-29), "
-         "under the `paper` scheme alone (the projection scheme does not move free bodies). A "
-         "box floating in still water (scenes/floating_box.lua: 0.2 x 0.1 m core, sphero-radius "
-         "2 mm, so 0.204 x 0.104 m, in 0.3 m of water) and a block carried onto the seawall by a "
-         "solitary wave (scenes/debris_seawall.lua).\n\n";
+  return "## Free bodies (schemes paper and projection)\n\n"
+         "Rigid bodies moved by gravity and the water. Under `paper` the water pushes them through "
+         "the contact springs (Ren et al. Eqs. 28-29); under `projection` a body is a moving solid "
+         "boundary of the pressure solve, its velocity an unknown of the same solve (Batty, "
+         "Bertails & Bridson 2007: the body's inertia and the water's added mass together, so a "
+         "light body needs no sub-steps), its force the pressure on the faces it covers taken "
+         "hydrostatically to its surface. A box floating in still water "
+         "(scenes/floating_box.lua: 0.2 x 0.1 m core, sphero-radius 2 mm, so 0.204 x 0.104 m, in "
+         "0.3 m of water) and a block carried onto the seawall by a solitary wave "
+         "(scenes/debris_seawall.lua), each part under both schemes.\n\n";
 }
 
-std::string draft_intro(double dx, double until) {
-  return "### Floating box: draft against Archimedes (dx = " + num(dx) +
-         " m)\n\n"
+std::string projection_part(const std::string& title) {
+  return "### " + title +
+         ", scheme projection\n\n"
+         "The same runs with `--set scheme=projection`: the water incompressible, the body "
+         "two-way coupled in the pressure solve.\n\n";
+}
+
+std::string draft_intro(double dx, double until, const std::string& scheme) {
+  return "### Floating box: draft against Archimedes (dx = " + num(dx) + " m, scheme " + scheme +
+         ")\n\n"
          "Released at rest at the draft Archimedes gives it (rho_b A = rho A_submerged, the "
          "dilated box with its rounded corners) in a 1 m flume; the draft is its bottom's depth "
          "below the still level two gauges see away from it (less their reading at t = 0, the "

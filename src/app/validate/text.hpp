@@ -40,7 +40,7 @@ std::string dam_break_pressure_intro(double H, double dx, double tb, double pb);
 
 // The free-body case (validate/bodies.cpp).
 std::string bodies_intro();
-std::string draft_intro(double dx, double until);
+std::string draft_intro(double dx, double until, const std::string& scheme);
 // The heave reference's numbers: the box, the high-frequency and the single-frequency estimates
 // and the linear free decay (app/validate/heave.hpp).
 struct HeaveReference {
@@ -54,6 +54,8 @@ std::string heave_intro(const HeaveReference& r);
 std::string heave_convergence(const std::vector<double>& err, const std::vector<double>& dxs,
                               bool shrinks, double order, double limit, double reference);
 std::string debris_intro();
+// The heading of a part run again under the projection scheme, and what differs.
+std::string projection_part(const std::string& title);
 // What the debris runs (validate.json's bodies_debris rows) say about the water cushion.
 std::string debris_findings(const json::Value& rows);
 
