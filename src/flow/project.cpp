@@ -97,7 +97,7 @@ void Projection<T>::project(double dt) {
       sys_.diag[r] = diag;
       sys_.rhs[r] = -scale * S;
     }
-  couple_rows(dt);
+  couple_rows();
   stats_.solve = pcg_.solve(sys_, pvec_, cfg_.tolerance, cfg_.max_iterations);
   // --- pressure back to the cells, the update u = u* - dt/rho grad p ----------------------
   std::fill(pcell_.begin(), pcell_.end(), 0.0);
@@ -179,11 +179,12 @@ void Projection<T>::couple(std::span<const dem::RigidBody> bodies) {
 // G of each free body (pressure.hpp): every water cell's faces that the body covers, as loads()
 // integrates them, so the force that moves the body is the force forces.csv reports.
 template <class T>
-void Projection<T>::couple_rows(double) {
+void Projection<T>::couple_rows() {
   sys_.bodies.assign(free_.size(), BodyCoupling{});
   if (free_.empty()) return;
   std::vector<int> slot(kicks_.size(), -1);
   for (std::size_t c = 0; c < free_.size(); ++c) {
+    free_[c].f_static = Vec2(0, 0), free_[c].m_static = 0;
     slot[std::size_t(free_[c].index)] = int(c);
     sys_.bodies[c].inv_mass = free_[c].inv_mass;
     sys_.bodies[c].inv_inertia = free_[c].inv_inertia;
@@ -307,8 +308,8 @@ void Projection<T>::extrapolate() {
 template void Projection<float>::project(double);
 template void Projection<float>::couple(std::span<const dem::RigidBody>);
 template void Projection<double>::couple(std::span<const dem::RigidBody>);
-template void Projection<float>::couple_rows(double);
-template void Projection<double>::couple_rows(double);
+template void Projection<float>::couple_rows();
+template void Projection<double>::couple_rows();
 template void Projection<double>::project(double);
 template void Projection<float>::extrapolate();
 template void Projection<float>::volume_shift(double);

@@ -171,7 +171,7 @@ class Projection {
   double surface_offset(const dem::RigidBody& b, double xc, double zc, double nx, double nz) const;
   std::vector<FreeBody> free_;
   std::vector<BodyKick> kicks_;
-  void couple_rows(double dt);
+  void couple_rows();
   std::vector<double> ustar_, wstar_;
   PoissonSystem sys_;
   PressureSolver pcg_;

@@ -1,5 +1,5 @@
-// Validation case "bodies": free bodies moved by the water, each part under the schemes paper
-// (contact springs) and projection (the body two-way coupled in the pressure solve).
+// Validation case "bodies": free bodies moved by the water, each part under each scheme of the
+// report (paper: contact springs; projection: the body two-way coupled in the pressure solve).
 //   draft   a box floating in still water (scenes/floating_box.lua), densities 300-800 kg/m^3:
 //           its mean draft against Archimedes
 //   heave   the same box released 10 mm below its draft, over a dx ladder: period, damping
@@ -131,12 +131,12 @@ void heave_part(Validation& v, const std::string& scheme) {
   const auto rd = heave_decay(ref.t, ref.z);
   if (!rd) throw Error("the linear heave decay has fewer than four extrema");
   const double T_inf = 2 * kPi * std::sqrt((mass + ref.added_mass_inf) / (kRho * kGravity * kBoxW));
-  if (scheme == "paper")
+  if (scheme == v.opt.schemes.front())
     v.md += text::heave_intro({T, mass, ref.added_mass_inf, T_inf, nat.omega, nat.period,
                                nat.added_mass, nat.damping, nat.zeta, rd->period, rd->period_damped,
                                rd->zeta});
   else
-    v.md += text::projection_part("Floating box: free heave decay");
+    v.md += text::scheme_part("Floating box: free heave decay", scheme);
   std::vector<Settings> given;
   for (double dx : dxs) given.push_back({{"dx", num(dx)}});
   const std::vector<Run> runs = v.run_variants("floating_box.lua",
@@ -327,9 +327,9 @@ void debris_part(Validation& v, const std::string& scheme) {
   const std::vector<Run> runs =
       v.run_variants("debris_seawall.lua", {{"frames", "false"}, {"scheme", scheme}}, given,
                      "bodies_debris" + tag(scheme));
-  v.md += scheme == "paper"
+  v.md += scheme == v.opt.schemes.front()
               ? text::debris_intro()
-              : text::projection_part("Debris: a floating block carried onto the seawall");
+              : text::scheme_part("Debris: a floating block carried onto the seawall", scheme);
   Figure force{"Seawall force, H/d = 0.4, with and without the block, scheme " + scheme,
                "t [s]",
                "Fx [N/m]",
@@ -402,9 +402,9 @@ void debris_part(Validation& v, const std::string& scheme) {
 
 void case_bodies(Validation& v) {
   v.md += text::bodies_intro();
-  for (const char* scheme : {"paper", "projection"}) draft_part(v, scheme);
-  for (const char* scheme : {"paper", "projection"}) heave_part(v, scheme);
-  for (const char* scheme : {"paper", "projection"}) debris_part(v, scheme);
+  for (const std::string& scheme : v.opt.schemes) draft_part(v, scheme);
+  for (const std::string& scheme : v.opt.schemes) heave_part(v, scheme);
+  for (const std::string& scheme : v.opt.schemes) debris_part(v, scheme);
 }
 
 }  // namespace flume::app

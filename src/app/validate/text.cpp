@@ -23,8 +23,7 @@ std::string schemes_note(const std::vector<std::string>& schemes) {
   if (schemes.size() == 1 && schemes.front() == "paper") return "";
   return "Schemes: " + joined(schemes) +
          ". Every case runs with each, and ends with a table of each scheme's error and cost "
-         "side by side, but the bodies case, which runs paper alone (the projection scheme does "
-         "not move free bodies: it refuses them).\n\n";
+         "side by side.\n\n";
 }
 }  // namespace
 
@@ -225,7 +224,7 @@ std::string dam_break_pressure_intro(double H, double dx, double tb, double pb) 
 namespace flume::app::text {
 
 std::string bodies_intro() {
-  return "## Free bodies (schemes paper and projection)\n\n"
+  return "## Free bodies\n\n"
          "Rigid bodies moved by gravity and the water. Under `paper` the water pushes them through "
          "the contact springs (Ren et al. Eqs. 28-29); under `projection` a body is a moving solid "
          "boundary of the pressure solve, its velocity an unknown of the same solve (Batty, "
@@ -234,14 +233,16 @@ std::string bodies_intro() {
          "hydrostatically to its surface. A box floating in still water "
          "(scenes/floating_box.lua: 0.2 x 0.1 m core, sphero-radius 2 mm, so 0.204 x 0.104 m, in "
          "0.3 m of water) and a block carried onto the seawall by a solitary wave "
-         "(scenes/debris_seawall.lua), each part under both schemes.\n\n";
+         "(scenes/debris_seawall.lua), each part under each scheme the report runs.\n\n";
 }
 
-std::string projection_part(const std::string& title) {
-  return "### " + title +
-         ", scheme projection\n\n"
-         "The same runs with `--set scheme=projection`: the water incompressible, the body "
-         "two-way coupled in the pressure solve.\n\n";
+std::string scheme_part(const std::string& title, const std::string& scheme) {
+  return "### " + title + ", scheme " + scheme + "\n\nThe same runs with `--set scheme=" + scheme +
+         "`" +
+         (scheme == "projection"
+              ? ": the water incompressible, the body two-way coupled in the pressure solve"
+              : "") +
+         ".\n\n";
 }
 
 std::string draft_intro(double dx, double until, const std::string& scheme) {

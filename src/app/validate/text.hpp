@@ -54,8 +54,8 @@ std::string heave_intro(const HeaveReference& r);
 std::string heave_convergence(const std::vector<double>& err, const std::vector<double>& dxs,
                               bool shrinks, double order, double limit, double reference);
 std::string debris_intro();
-// The heading of a part run again under the projection scheme, and what differs.
-std::string projection_part(const std::string& title);
+// The heading of a part run again under another scheme, and what differs.
+std::string scheme_part(const std::string& title, const std::string& scheme);
 // What the debris runs (validate.json's bodies_debris rows) say about the water cushion.
 std::string debris_findings(const json::Value& rows);
 
