@@ -191,40 +191,25 @@ void Projection<T>::couple_rows() {
     sys_.bodies[c].rho = cfg_.rho0;
   }
   const double h = g_.h;
-  for (int k = 0; k < g_.nz; ++k)
-    for (int i = 0; i < g_.nx; ++i) {
-      const int row = index_[std::size_t(g_.cell(i, k))];
-      if (row < 0) continue;
-      const double xc = g_.x0 + (i + 0.5) * h, zc = g_.z0 + (k + 0.5) * h;
-      struct Side {
-        const FaceField* F;
-        int f;
-        double nx, nz, fx, fz;
-      };
-      const Side sides[4] = {{&u_, g_.uface(i, k), -1, 0, xc - 0.5 * h, zc},
-                             {&u_, g_.uface(i + 1, k), 1, 0, xc + 0.5 * h, zc},
-                             {&w_, g_.wface(i, k), 0, -1, xc, zc - 0.5 * h},
-                             {&w_, g_.wface(i, k + 1), 0, 1, xc, zc + 0.5 * h}};
-      for (const Side& sd : sides) {
-        const int b = sd.F->body[std::size_t(sd.f)];
-        if (b < 0 || std::size_t(b) >= slot.size() || slot[std::size_t(b)] < 0) continue;
-        const double a = h * sd.F->blocked[std::size_t(sd.f)];  // [m]
-        if (!(a > 0)) continue;
-        BodyCoupling& bc = sys_.bodies[std::size_t(slot[std::size_t(b)])];
-        const Vec2 r = Vec2(sd.fx, sd.fz) - free_[std::size_t(slot[std::size_t(b)])].centroid;
-        if (bc.rows.empty() || bc.rows.back() != row) {
-          bc.rows.push_back(row);
-          bc.gx.push_back(0), bc.gz.push_back(0), bc.gt.push_back(0);
-        }
-        bc.gx.back() += a * sd.nx;
-        bc.gz.back() += a * sd.nz;
-        bc.gt.back() += a * (r.x() * sd.nz - r.y() * sd.nx);
-        FreeBody& fb = free_[std::size_t(slot[std::size_t(b)])];
-        const double dp = surface_offset(*fb.body, xc, zc, sd.nx, sd.nz);
-        fb.f_static += a * dp * Vec2(sd.nx, sd.nz);
-        fb.m_static += a * dp * (r.x() * sd.nz - r.y() * sd.nx);
-      }
+  each_body_face([&](const BodyFace& sd) {
+    if (std::size_t(sd.body) >= slot.size() || slot[std::size_t(sd.body)] < 0) return;
+    const double a = h * sd.blocked;  // [m]
+    if (!(a > 0)) return;
+    const int row = index_[sd.cell];
+    FreeBody& fb = free_[std::size_t(slot[std::size_t(sd.body)])];
+    BodyCoupling& bc = sys_.bodies[std::size_t(slot[std::size_t(sd.body)])];
+    const Vec2 r = Vec2(sd.fx, sd.fz) - fb.centroid;
+    if (bc.rows.empty() || bc.rows.back() != row) {
+      bc.rows.push_back(row);
+      bc.gx.push_back(0), bc.gz.push_back(0), bc.gt.push_back(0);
     }
+    bc.gx.back() += a * sd.nx;
+    bc.gz.back() += a * sd.nz;
+    bc.gt.back() += a * (r.x() * sd.nz - r.y() * sd.nx);
+    const double dp = surface_offset(*fb.body, sd.xc, sd.zc, sd.nx, sd.nz);
+    fb.f_static += a * dp * Vec2(sd.nx, sd.nz);
+    fb.m_static += a * dp * (r.x() * sd.nz - r.y() * sd.nx);
+  });
   // the static part moves the faces too: its flux on the right-hand side, -rho G^T M^-1 f_static
   for (std::size_t c = 0; c < free_.size(); ++c) {
     const BodyCoupling& bc = sys_.bodies[c];

@@ -409,33 +409,15 @@ void Projection<T>::loads(std::span<const dem::RigidBody> bodies,
                           std::vector<FlowLoad>& out) const {
   out.assign(bodies.size(), FlowLoad{});
   const double h = g_.h;
-  for (int k = 0; k < g_.nz; ++k)
-    for (int i = 0; i < g_.nx; ++i) {
-      const std::size_t c = std::size_t(g_.cell(i, k));
-      if (!water_[c]) continue;
-      const double p = pcell_[c];
-      const double xc = g_.x0 + (i + 0.5) * h, zc = g_.z0 + (k + 0.5) * h;
-      // the faces of the cell, the direction the water pushes through each, and its centre
-      struct Side {
-        const FaceField* F;
-        int f;
-        double nx, nz, fx, fz;
-      };
-      const Side sides[4] = {{&u_, g_.uface(i, k), -1, 0, xc - 0.5 * h, zc},
-                             {&u_, g_.uface(i + 1, k), 1, 0, xc + 0.5 * h, zc},
-                             {&w_, g_.wface(i, k), 0, -1, xc, zc - 0.5 * h},
-                             {&w_, g_.wface(i, k + 1), 0, 1, xc, zc + 0.5 * h}};
-      for (const Side& s : sides) {
-        const int b = s.F->body[std::size_t(s.f)];
-        if (b < 0) continue;
-        const double dp = surface_offset(bodies[std::size_t(b)], xc, zc, s.nx, s.nz);
-        const double a = (p + dp) * h * s.F->blocked[std::size_t(s.f)];  // [N/m]
-        const Vec2 F(a * s.nx, a * s.nz);
-        const Vec2 r = Vec2(s.fx, s.fz) - bodies[std::size_t(b)].position();
-        out[std::size_t(b)].force += F;
-        out[std::size_t(b)].torque += r.x() * F.y() - r.y() * F.x();
-      }
-    }
+  each_body_face([&](const BodyFace& s) {
+    const dem::RigidBody& body = bodies[std::size_t(s.body)];
+    const double dp = surface_offset(body, s.xc, s.zc, s.nx, s.nz);
+    const double a = (pcell_[s.cell] + dp) * h * s.blocked;  // [N/m]
+    const Vec2 F(a * s.nx, a * s.nz);
+    const Vec2 r = Vec2(s.fx, s.fz) - body.position();
+    out[std::size_t(s.body)].force += F;
+    out[std::size_t(s.body)].torque += r.x() * F.y() - r.y() * F.x();
+  });
 }
 
 template <class T>

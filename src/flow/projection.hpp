@@ -169,6 +169,39 @@ class Projection {
     double m_static = 0;  // [N m/m]
   };
   double surface_offset(const dem::RigidBody& b, double xc, double zc, double nx, double nz) const;
+  // A face of a water cell that a body covers: the cell, its centre [m], the body, the part of
+  // the face it covers [-], the direction the water pushes through the face, the face's centre.
+  struct BodyFace {
+    std::size_t cell;
+    double xc, zc;
+    int body;
+    double blocked, nx, nz, fx, fz;
+  };
+  // fn(BodyFace) for each, cells in row-major order, each cell's faces -x, +x, -z, +z
+  template <class Fn>
+  void each_body_face(Fn&& fn) const {
+    const double h = g_.h;
+    for (int k = 0; k < g_.nz; ++k)
+      for (int i = 0; i < g_.nx; ++i) {
+        const std::size_t c = std::size_t(g_.cell(i, k));
+        if (!water_[c]) continue;
+        const double xc = g_.x0 + (i + 0.5) * h, zc = g_.z0 + (k + 0.5) * h;
+        struct Side {
+          const FaceField* F;
+          int f;
+          double nx, nz, fx, fz;
+        };
+        const Side sides[4] = {{&u_, g_.uface(i, k), -1, 0, xc - 0.5 * h, zc},
+                               {&u_, g_.uface(i + 1, k), 1, 0, xc + 0.5 * h, zc},
+                               {&w_, g_.wface(i, k), 0, -1, xc, zc - 0.5 * h},
+                               {&w_, g_.wface(i, k + 1), 0, 1, xc, zc + 0.5 * h}};
+        for (const Side& s : sides) {
+          const int b = s.F->body[std::size_t(s.f)];
+          if (b < 0) continue;
+          fn(BodyFace{c, xc, zc, b, s.F->blocked[std::size_t(s.f)], s.nx, s.nz, s.fx, s.fz});
+        }
+      }
+  }
   std::vector<FreeBody> free_;
   std::vector<BodyKick> kicks_;
   void couple_rows();
