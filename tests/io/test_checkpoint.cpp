@@ -37,15 +37,17 @@ CheckpointHeader header() {
 }
 
 // A free box let go in still water off its floating draft: points, contacts and a free body's
-// integrator.
-const char* kScene = R"(
+// integrator (weakly compressible), or its coupling in the pressure solve (projection).
+std::string box_scene(const std::string& scheme) {
+  return R"(
 flume  { length = 0.8, height = 0.5, dx = 0.02 }
 water  { box = { 0, 0, 0.8, 0.2 } }
 body   { polygon = { {0.3, 0.16}, {0.45, 0.16}, {0.45, 0.24}, {0.3, 0.24} }, density = 600,
          fixed = false, name = "box" }
 output { until_t = 1 }
-solver { scheme = "apic" }
-)";
+solver { scheme = ")" +
+         scheme + "\" }\n";
+}
 
 template <class T>
 bool same_points(const State<T>& a, const State<T>& b) {
@@ -167,41 +169,48 @@ TEST_CASE("write_checkpoint keeps the newest two; the newest whole one is read b
 }
 
 TEST_CASE("a state saved mid-run and read back steps on bit for bit like the one never saved") {
-  const SceneDesc d = scene::load_scene_string(kScene, "box.lua");
-  const Model m = compile(d);
-  State<double> a = make_state<double>(m);
-  Solver<double> sa(m, a);
-  sa.prime();
-  sa.set_stop(1.0);
-  for (int i = 0; i < 333; ++i) sa.step();  // not a multiple of reorder_every: order matters
-  Sections sec;
-  save_state(a, sec);
-  const Sections back = decode_checkpoint(encode_checkpoint(sec), "mid.ckpt");
-  State<double> b = make_state<double>(m);
-  load_state(b, back);
-  Solver<double> sb(m, b);
-  sb.set_stop(1.0);
-  CHECK(same_points(a, b));
-  for (int i = 0; i < 200; ++i) sa.step(), sb.step();
-  CHECK(a.t == b.t);
-  CHECK(a.dt == b.dt);
-  CHECK(a.step == b.step);
-  CHECK(same_points(a, b));
-  const dem::RigidBody &ba = a.world.body(0), &bb = b.world.body(0);
-  CHECK(ba.position().x() == bb.position().x());
-  CHECK(ba.position().y() == bb.position().y());
-  CHECK(ba.angle() == bb.angle());
-  CHECK(ba.velocity().y() == bb.velocity().y());
-  // the box moved: the test is not of a body at rest
-  CHECK(std::abs(ba.position().y() - 0.2) > 1e-4);
-  // a state of another scene is refused
-  const SceneDesc d2 = scene::load_scene_string(
-      "flume { length = 0.8, height = 0.5, dx = 0.02 } water { box = { 0, 0, 0.3, 0.25 } } "
-      "output { until_t = 1 } solver { scheme = \"apic\" }",
-      "nobody.lua");
-  const Model m2 = compile(d2);
-  State<double> c = make_state<double>(m2);
-  CHECK_THROWS_WITH_AS(load_state(c, back), doctest::Contains("number of bodies"), Error);
-  State<float> f = make_state<float>(m);
-  CHECK_THROWS_WITH_AS(load_state(f, back), doctest::Contains("precision"), Error);
+  for (const std::string scheme : {"apic", "projection"}) {
+    CAPTURE(scheme);
+    const SceneDesc d = scene::load_scene_string(box_scene(scheme), "box.lua");
+    const Model m = compile(d);
+    // not a multiple of reorder_every: order matters; the projection's steps are some 40 times
+    // longer, and both runs stay before the scene's end
+    const int before = scheme == "projection" ? 33 : 333, after = scheme == "projection" ? 20 : 200;
+    State<double> a = make_state<double>(m);
+    Solver<double> sa(m, a);
+    sa.prime();
+    sa.set_stop(1.0);
+    for (int i = 0; i < before; ++i) sa.step();
+    Sections sec;
+    save_state(a, sec);
+    const Sections back = decode_checkpoint(encode_checkpoint(sec), "mid.ckpt");
+    State<double> b = make_state<double>(m);
+    load_state(b, back);
+    Solver<double> sb(m, b);
+    sb.set_stop(1.0);
+    CHECK(same_points(a, b));
+    for (int i = 0; i < after; ++i) sa.step(), sb.step();
+    CHECK(a.t == b.t);
+    CHECK(a.dt == b.dt);
+    CHECK(a.step == b.step);
+    CHECK(same_points(a, b));
+    const dem::RigidBody &ba = a.world.body(0), &bb = b.world.body(0);
+    CHECK(ba.position().x() == bb.position().x());
+    CHECK(ba.position().y() == bb.position().y());
+    CHECK(ba.angle() == bb.angle());
+    CHECK(ba.velocity().y() == bb.velocity().y());
+    // the box moved: the test is not of a body at rest
+    CHECK(std::abs(ba.position().y() - 0.2) > 1e-4);
+    if (scheme != "apic") continue;
+    // a state of another scene is refused
+    const SceneDesc d2 = scene::load_scene_string(
+        "flume { length = 0.8, height = 0.5, dx = 0.02 } water { box = { 0, 0, 0.3, 0.25 } } "
+        "output { until_t = 1 } solver { scheme = \"apic\" }",
+        "nobody.lua");
+    const Model m2 = compile(d2);
+    State<double> c = make_state<double>(m2);
+    CHECK_THROWS_WITH_AS(load_state(c, back), doctest::Contains("number of bodies"), Error);
+    State<float> f = make_state<float>(m);
+    CHECK_THROWS_WITH_AS(load_state(f, back), doctest::Contains("precision"), Error);
+  }
 }
