@@ -118,10 +118,15 @@ void info(const RunOptions& opt) {
   line("scheme", scheme + (m.engine.smooth_j ? ", pressure from grid-projected J" : ""));
   if (m.projection) {
     line("water", "incompressible (pressure projection): no sound speed");
-    line("time step", "cfl dx / max(|v|, |v_body|) (cfl " + format("%g", m.projection_cfl) +
-                          "), at most cfl sqrt(dx / g) = " +
-                          format("%.3g", m.projection_cfl * std::sqrt(m.dx / kGravity)) +
-                          " s; first step " + format("%.3g", m.dt_initial) + " s");
+    line("time step",
+         "cfl dx / max(|v|, |v_body|) (cfl " + format("%g", m.projection_cfl) +
+             "), at most cfl sqrt(dx / g) = " +
+             format("%.3g", m.projection_cfl * std::sqrt(m.dx / kGravity)) + " s; first step " +
+             format("%.3g", m.dt_initial) + " s" +
+             (m.free_bodies ? "; while a free body is within two cells of another "
+                              "body, at most courant " +
+                                  format("%g", m.courant) + " times the body contact's period"
+                            : ""));
   } else {
     line("sound speed",
          format("%.3g", m.sound_speed) + " m/s" +
