@@ -110,14 +110,14 @@ void Projection<T>::project(double dt) {
     double fx, fz, mt;
     bc.apply(pvec_, fx, fz, mt);
     BodyKick& kick = kicks_[std::size_t(fb.index)];
-    kick.dv = dt * fb.inv_mass * (Vec2(fx, fz) + fb.f_static);
-    kick.domega = dt * fb.inv_inertia * (mt + fb.m_static);
+    kick.dv = dt * fb.body->inv_mass() * (Vec2(fx, fz) + fb.f_static);
+    kick.domega = dt * fb.body->inv_inertia() * (mt + fb.m_static);
     auto move = [&](FaceField& F, int nfx, int nfz, auto index, double ox, double oz, int comp) {
       for (int k = 0; k < nfz; ++k)
         for (int i = 0; i < nfx; ++i) {
           const std::size_t f = std::size_t(index(i, k));
           if (F.body[f] != fb.index) continue;
-          const Vec2 r = Vec2(g_.x0 + (i + ox) * h, g_.z0 + (k + oz) * h) - fb.centroid;
+          const Vec2 r = Vec2(g_.x0 + (i + ox) * h, g_.z0 + (k + oz) * h) - fb.body->position();
           const Vec2 dv = kick.dv + kick.domega * Vec2(-r.y(), r.x());
           F.solid_v[f] += comp == 0 ? dv.x() : dv.y();
         }
@@ -171,9 +171,7 @@ void Projection<T>::couple(std::span<const dem::RigidBody> bodies) {
   free_.clear();
   kicks_.assign(bodies.size(), BodyKick{});
   for (std::size_t b = 0; b < bodies.size(); ++b)
-    if (bodies[b].is_free())
-      free_.push_back({&bodies[b], int(b), bodies[b].position(), bodies[b].inv_mass(),
-                       bodies[b].inv_inertia()});
+    if (bodies[b].is_free()) free_.push_back({&bodies[b], int(b)});
 }
 
 // G of each free body (pressure.hpp): every water cell's faces that the body covers, as loads()
@@ -186,8 +184,8 @@ void Projection<T>::couple_rows() {
   for (std::size_t c = 0; c < free_.size(); ++c) {
     free_[c].f_static = Vec2(0, 0), free_[c].m_static = 0;
     slot[std::size_t(free_[c].index)] = int(c);
-    sys_.bodies[c].inv_mass = free_[c].inv_mass;
-    sys_.bodies[c].inv_inertia = free_[c].inv_inertia;
+    sys_.bodies[c].inv_mass = free_[c].body->inv_mass();
+    sys_.bodies[c].inv_inertia = free_[c].body->inv_inertia();
     sys_.bodies[c].rho = cfg_.rho0;
   }
   const double h = g_.h;
@@ -198,7 +196,7 @@ void Projection<T>::couple_rows() {
     const int row = index_[sd.cell];
     FreeBody& fb = free_[std::size_t(slot[std::size_t(sd.body)])];
     BodyCoupling& bc = sys_.bodies[std::size_t(slot[std::size_t(sd.body)])];
-    const Vec2 r = Vec2(sd.fx, sd.fz) - fb.centroid;
+    const Vec2 r = Vec2(sd.fx, sd.fz) - fb.body->position();
     if (bc.rows.empty() || bc.rows.back() != row) {
       bc.rows.push_back(row);
       bc.gx.push_back(0), bc.gz.push_back(0), bc.gt.push_back(0);
@@ -214,8 +212,8 @@ void Projection<T>::couple_rows() {
   for (std::size_t c = 0; c < free_.size(); ++c) {
     const BodyCoupling& bc = sys_.bodies[c];
     const FreeBody& fb = free_[c];
-    const double ax = fb.inv_mass * fb.f_static.x(), az = fb.inv_mass * fb.f_static.y(),
-                 at = fb.inv_inertia * fb.m_static;
+    const double ax = bc.inv_mass * fb.f_static.x(), az = bc.inv_mass * fb.f_static.y(),
+                 at = bc.inv_inertia * fb.m_static;
     for (std::size_t k = 0; k < bc.rows.size(); ++k)
       sys_.rhs[std::size_t(bc.rows[k])] -=
           cfg_.rho0 * (bc.gx[k] * ax + bc.gz[k] * az + bc.gt[k] * at);

@@ -161,12 +161,10 @@ class Projection {
   std::vector<double> qcell_, qvec_;  // [Pa] the volume correction's potential (warm start)
   SolveStats shift_solve_;
   struct FreeBody {
-    const dem::RigidBody* body;
-    int index;      // in the bodies' order
-    Vec2 centroid;  // [m]
-    double inv_mass, inv_inertia;
-    Vec2 f_static{0, 0};  // [N/m] the hydrostatic offsets of its faces (surface_offset)
-    double m_static = 0;  // [N m/m]
+    const dem::RigidBody* body;  // at its pose at t until the step moves it, after project()
+    int index;                   // in the bodies' order
+    Vec2 f_static{0, 0};         // [N/m] the hydrostatic offsets of its faces (surface_offset)
+    double m_static = 0;         // [N m/m]
   };
   double surface_offset(const dem::RigidBody& b, double xc, double zc, double nx, double nz) const;
   // A face of a water cell that a body covers: the cell, its centre [m], the body, the part of

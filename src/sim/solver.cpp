@@ -252,7 +252,10 @@ void Solver<T>::prime() {
     // support at t = 0 is part of the pressure), but keep their own velocity: this takes no step
     const std::vector<FreeStart> start =
         model_.free_bodies ? predict_free_bodies(dt) : std::vector<FreeStart>{};
-    if (model_.free_bodies) s_.flow.solids(s_.world.bodies()), s_.flow.couple(s_.world.bodies());
+    if (model_.free_bodies) {
+      s_.flow.solids(s_.world.bodies());
+      s_.flow.couple(s_.world.bodies());
+    }
     s_.flow.add_forces(dt);
     project(dt);
     for (std::size_t b = 0; b < start.size(); ++b) {
@@ -344,15 +347,12 @@ bool Solver<T>::free_body_near(double margin) const {
     }
     return false;
   };
-  for (int i = 0; i < n; ++i) {
-    const dem::RigidBody& a = s_.world.body(i);
-    if (!a.is_free()) continue;
-    for (int j = 0; j < n; ++j) {
-      if (j == i) continue;
-      const dem::RigidBody& b = s_.world.body(j);
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      const dem::RigidBody &a = s_.world.body(i), &b = s_.world.body(j);
+      if (!a.is_free() && !b.is_free()) continue;  // the pairs dem::World::collide() tests
       if (close(a.posed(), b.posed()) || close(b.posed(), a.posed())) return true;
     }
-  }
   return false;
 }
 
