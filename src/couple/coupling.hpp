@@ -50,6 +50,7 @@ struct ContactParams {
   double gn = 0;             // [kg/s per m] normal damping
   double gt = 0;             // [kg/s per m] tangential damping
   bool guard = true;         // keep the points' centres out of the body (the guard above)
+  double manning = 0;        // [s/m^(1/3)] bed friction, Manning's n (couple/friction.hpp)
 };
 
 // What one body felt this step: the coupler's contact report. The solver leaves it in the state

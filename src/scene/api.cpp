@@ -50,6 +50,8 @@ ContactDef read_contact(const Args& a) {
   c.gn = a.opt_number("gn", kNonNegative);
   c.gt = a.opt_number("gt", kNonNegative);
   if (a.has("guard")) c.guard = a.boolean("guard", true);
+  c.manning =
+      a.opt_number("manning", Range{0, 1, false, false, "Manning's n in s/m^(1/3), 0 to 1"});
   c.loc = a.loc();
   return c;
 }
@@ -235,7 +237,7 @@ void SceneBuilder::water(const SourceLoc& loc, const Value& t) {
 void SceneBuilder::piston(const SourceLoc& loc, const Value& t) {
   Args a("piston", loc, t,
          {"x", "wave", "thickness", "top", "start", "calibrate", "name", "sphero_radius", "guard",
-          "kn", "gn", "gt"});
+          "kn", "gn", "gt", "manning"});
   PistonDef p;
   p.x = a.number("x", p.x);
   const Value* w = a.get("wave");
@@ -258,7 +260,8 @@ void SceneBuilder::piston(const SourceLoc& loc, const Value& t) {
 
 void SceneBuilder::wall(const SourceLoc& loc, const Value& t) {
   Args a("wall", loc, t,
-         {"x", "name", "thickness", "top", "bottom", "sphero_radius", "guard", "kn", "gn", "gt"});
+         {"x", "name", "thickness", "top", "bottom", "sphero_radius", "guard", "kn", "gn", "gt",
+          "manning"});
   WallDef w;
   w.x = a.number("x");
   w.name = a.name("name", default_body_name("wall"));
@@ -275,7 +278,8 @@ void SceneBuilder::wall(const SourceLoc& loc, const Value& t) {
 
 void SceneBuilder::slope(const SourceLoc& loc, const Value& t) {
   Args a("slope", loc, t,
-         {"x0", "gradient", "x1", "thickness", "name", "sphero_radius", "guard", "kn", "gn", "gt"});
+         {"x0", "gradient", "x1", "thickness", "name", "sphero_radius", "guard", "kn", "gn", "gt",
+          "manning"});
   SlopeDef s;
   s.x0 = a.number("x0");
   s.gradient =
@@ -294,7 +298,7 @@ void SceneBuilder::slope(const SourceLoc& loc, const Value& t) {
 void SceneBuilder::body(const SourceLoc& loc, const Value& t) {
   Args a("body", loc, t,
          {"polygon", "density", "fixed", "velocity", "omega", "name", "sphero_radius", "guard",
-          "kn", "gn", "gt"});
+          "kn", "gn", "gt", "manning"});
   BodyDef b;
   b.name = a.name("name", "");
   b.polygon = a.polygon("polygon");
@@ -409,7 +413,8 @@ void SceneBuilder::front(const SourceLoc& loc, const Value& t) {
 
 void SceneBuilder::contact(const SourceLoc& loc, const Value& t) {
   once("contact", !desc_.contact.loc.empty(), desc_.contact.loc, loc);
-  Args a("contact", loc, t, {"kn", "gn", "gt", "sphero_radius", "guard", "thickness", "spread"});
+  Args a("contact", loc, t,
+         {"kn", "gn", "gt", "sphero_radius", "guard", "thickness", "spread", "manning"});
   ContactDef c = read_contact(a);
   c.thickness = a.opt_number("thickness", kPositive);
   if (a.has("spread"))

@@ -55,6 +55,7 @@ couple::ContactParams resolve_contact(const ContactDef& body, const ContactDef& 
   c.gn = pick(body.gn, scene.gn, PaperContact::gn) / thickness;
   c.gt = pick(body.gt, scene.gt, PaperContact::gt) / thickness;
   c.guard = body.guard ? *body.guard : scene.guard ? *scene.guard : true;
+  c.manning = pick(body.manning, scene.manning, 0.0);
   return c;
 }
 
@@ -314,6 +315,12 @@ void compile_bodies(Model& m, const SceneDesc& desc, Extent& e) {
     b.velocity = d.velocity;
     b.omega = d.omega;
     b.contact = resolve_contact(d.contact, desc.contact, m.thickness);
+    if (!d.fixed) {
+      if (d.contact.manning && *d.contact.manning > 0)
+        throw InputError(d.contact.loc, "body.manning: bed friction acts on fixed bodies only; \"" +
+                                            d.name + "\" is free (fixed = false)");
+      b.contact.manning = 0;  // a scene-wide contact{ manning } is the beds'
+    }
     b.loc = d.loc;
     m.free_bodies = m.free_bodies || !d.fixed;
     m.bodies.push_back(std::move(b));

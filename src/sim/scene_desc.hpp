@@ -86,6 +86,9 @@ struct ContactDef {
   // keep the water points' centres out of the body after each step (couple/coupling.hpp; not
   // in the paper; default on)
   std::optional<bool> guard;
+  // [s/m^(1/3)] Manning's n of the bed friction on the water (couple/friction.hpp; default 0,
+  // the paper's frictionless bed); fixed bodies only
+  std::optional<double> manning;
   // How a point's contact force enters P2G (Eqs. 28-29 into Eq. 12): "shape" spreads it with the
   // point's own shape functions, as the paper does with any external force (default for
   // "paper"); "surface" weights them by the linear hat at the traction point, renormalised, so

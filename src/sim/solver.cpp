@@ -72,6 +72,15 @@ Solver<T>::Solver(const Model& model, State<T>& state)
       s_(state),
       coupler_(model.spacing / std::sqrt(kPi), model.r_extend, 0.5 * model.spacing, model.spacing) {
   dt_floor_ = 1e-3 * model.dt_initial;
+  bed_friction_ = couple::BedFriction<T>::needed(state.contact);
+  if (bed_friction_)
+    friction_.configure(model.engine.walls.x0, model.engine.walls.x1, model.dx, model.spacing);
+}
+
+// The beds' friction on the points' velocities after G2P (couple/friction.hpp).
+template <class T>
+void Solver<T>::apply_bed_friction(double dt) {
+  if (bed_friction_) friction_.apply(s_.mpm.points(), s_.world.bodies(), s_.contact, dt);
 }
 
 template <class T>
@@ -142,6 +151,7 @@ void Solver<T>::step() {
       sum.impulse += dt * g.force, sum.angular += dt * g.torque, sum.points += g.guarded;
     }
   }
+  apply_bed_friction(dt);
   lap(Phase::g2p);
   // 8. SDEM: body contacts and integration of the free bodies
   integrate_bodies();
@@ -183,6 +193,7 @@ void Solver<T>::step_projection() {
   // points moved and kept out of the solids at their new poses
   if (model_.free_bodies) move_free_bodies(dt);
   flow.transfer_to_points(s_.mpm.points(), dt, s_.world.bodies());
+  apply_bed_friction(dt);
   s_.mpm.moved();
   lap(Phase::g2p);
   s_.t += dt;

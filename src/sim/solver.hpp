@@ -5,6 +5,7 @@
 #include <string>
 
 #include "couple/coupling.hpp"
+#include "couple/friction.hpp"
 #include "sim/model.hpp"
 #include "sim/state.hpp"
 
@@ -78,6 +79,9 @@ class Solver {
   const Model& model_;
   State<T>& s_;
   couple::Coupler<T> coupler_;
+  couple::BedFriction<T> friction_;  // the beds' Manning friction (none: bed_friction_ false)
+  bool bed_friction_ = false;
+  void apply_bed_friction(double dt);
   std::vector<flow::FlowLoad> flow_loads_;  // pressure loads of the last projection, per body
   Profile profile_;
   double dt_floor_ = 0;  // [s] below this the time step has collapsed

@@ -59,3 +59,36 @@ TEST_CASE("a gentle slope whose core reaches the flume's end under the bed leave
   for (std::size_t i = 0; i < p.size(); ++i) x_min = std::min(x_min, double(p.x[0][i]));
   CHECK(x_min > -0.5 * m.spacing);
 }
+
+TEST_CASE("bed friction lowers the run-up on the beach; a free body refuses it") {
+  auto runup = [](const char* manning) {
+    const SceneDesc d = scene::load_scene(
+        std::string(FLUME_SOURCE_DIR) + "/scenes/beach.lua",
+        {{"dx", "0.04"}, {"eps", "0.3"}, {"scheme", "projection"}, {"manning", manning}});
+    const Model m = compile(d);
+    State<double> s = make_state<double>(m);
+    Solver<double> solver(m, s);
+    solver.prime();
+    const int beach = m.body_index("beach");
+    double top = -1;
+    while (s.t < d.output.until_t - 1e-9) {
+      solver.step();
+      const double z = s.loads[std::size_t(beach)].top;
+      if (std::isfinite(z)) top = std::max(top, z);
+    }
+    return top - m.still_level;
+  };
+  const double smooth = runup("0"), rough = runup("0.02");
+  MESSAGE("run-up at dx 0.04: " << smooth << " m frictionless, " << rough << " m with n = 0.02");
+  CHECK(rough < smooth - 0.005);
+  CHECK(rough > 0.3 * smooth);
+  CHECK_THROWS_WITH_AS(
+      compile(scene::load_scene_string(
+          "flume { length = 2, height = 0.5, dx = 0.04 }\n"
+          "water { depth = 0.2 }\n"
+          "output { until_t = 0.1 }\n"
+          "body  { polygon = {{0.8, 0.15}, {1.0, 0.15}, {1.0, 0.3}, {0.8, 0.3}},\n"
+          "        name = \"box\", fixed = false, density = 500, manning = 0.01 }\n",
+          "free.lua")),
+      doctest::Contains("body.manning: bed friction acts on fixed bodies only"), InputError);
+}
