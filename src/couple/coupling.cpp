@@ -79,9 +79,14 @@ void Coupler<T>::compute(const mpm::Engine<T>& mpm, std::span<dem::RigidBody> bo
         if (p.x() < x0 || p.x() > x1 || p.y() < z0 || p.y() > z1) continue;
         if (!shape.query(p, cutoff, q)) continue;
         const bool wet = q.distance < wet_reach;
-        // the water's top at this point: half its height, its volume over the spacing 2 half
-        // (half itself for a lattice point; less for a placed wave's partial top point)
-        const double top = p.y() + double(pts.vol0[i] * (T(1) + pts.dJ[i])) / (4 * half);
+        // the highest point of the body's surface this point wets: its foot on the surface,
+        // raised by half its extent along the surface (half its height, its volume over the
+        // spacing 2 half: half itself for a lattice point, less for a placed wave's partial top
+        // point) times the surface's slope |n_x|. On a vertical face (n = (+-1, 0)) that is the
+        // point's top, p_z + half; on a beach it is the bed at the water's edge, the shoreline
+        // whose highest elevation a laboratory reads as the run-up, not the film's top above it
+        const double hh = double(pts.vol0[i] * (T(1) + pts.dJ[i])) / (4 * half);
+        const double top = p.y() - (q.distance - rs) * q.normal.y() + hh * std::abs(q.normal.x());
         if (q.distance >= contact_reach) {
           if (wet) hits.push_back({i, 0, 0, 0, 0, 0, 0, top, false, false});
           continue;

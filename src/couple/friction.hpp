@@ -12,16 +12,25 @@
 // of a beach (the flow a run-up limit depends on), and n is tabulated for real surfaces (Chow
 // 1959, Table 5-6: glass 0.009-0.013, finished concrete 0.011-0.013, smooth wood 0.010-0.012).
 //
-// The stress acts on the bottom layer of points: those whose centre lies within one point spacing
-// s of the body's surface, each standing for a length s of bed and a mass rho s^2 per metre of
-// width, so a point's velocity along the bed changes by dv/dt = -g n^2 |u| u / (h^(1/3) s). The
-// step solves that implicitly (backward Euler, solved exactly for |u|), so it never reverses u
-// and stays stable however thin the film. The depth h is the water's over the bed at the point:
-// the top of the highest point in its cell column (its centre plus s/2) less the bed's height at
-// the point's foot, and at least s (a film one point thick). It applies after G2P, to the points'
-// velocities, which the next P2G hands to the grid; the bed's reaction is not added to the body's
-// loads (forces.csv): at n = 0.01 and 1 m/s over 0.1 m of water it is 2 Pa, against the
-// thousands of Pascals of the pressure. Free bodies take no friction (scene error).
+// The stress acts on the whole water column over the bed, as the depth-averaged (shallow-water)
+// law it is: each point in a cell column over a frictional bed has its velocity along the bed
+// change by dv/dt = -g n^2 |u| u / h^(4/3), h the column's depth of water over the bed (the top
+// of its highest point, centre plus s/2, less the bed; at least one point spacing s), so the
+// column of mass rho h loses tau_b per unit of bed. A stress on the bottom layer of points alone
+// does not converge: the layers above it slide on over the braked one (the model has no
+// turbulent shear to pass the stress up), and the finer the points, the more of a film runs on
+// (at H/d 0.3 on the 1:19.85 beach, R/d 0.45 / 0.48 / 0.57 at dx 0.02 / 0.01 / 0.005 with the
+// bottom layer braked). In the uprush the film is boundary layer through its depth; in deep
+// water the law's deceleration is negligible (1e-2 m/s^2 at 1 m/s under 0.2 m, n = 0.01).
+//
+// The bed is the upward-facing surface (n_z > 0) of a fixed body with n > 0, the highest over
+// the column's centre, dilated by the body's sphero radius: beds and slopes, a seawall's crest.
+// Vertical faces and undersides take no friction. The step solves the law implicitly (backward
+// Euler, exactly for |u|), so it never reverses u and stays stable however thin the film. It
+// applies after G2P, to the points' velocities, which the next P2G hands to the grid; the bed's
+// reaction is not added to the body's loads (forces.csv): at n = 0.01 and 1 m/s under 0.1 m of
+// water it is 2 Pa, against the thousands of Pascals of the pressure. Free bodies take no
+// friction (scene error).
 #pragma once
 
 #include <span>
@@ -50,9 +59,18 @@ class BedFriction {
                       std::span<const ContactParams> params, double dt);
 
  private:
+  void find_beds(std::span<const dem::RigidBody> bodies, std::span<const ContactParams> params);
+
   double x0_ = 0, cell_ = 1, spacing_ = 1;
   int nx_ = 1;
-  std::vector<double> top_;  // [m] per column: the highest point's top
+  bool beds_found_ = false;
+  struct Bed {
+    double z = -1e300;      // [m] the bed's surface over the column's centre (none: -1e300)
+    double tx = 1, tz = 0;  // its tangent, pointing +x
+    double n = 0;           // [s/m^(1/3)] its Manning n
+  };
+  std::vector<Bed> bed_;     // per column
+  std::vector<double> top_;  // [m] per column: the highest point's top over the bed
 };
 
 extern template class BedFriction<float>;

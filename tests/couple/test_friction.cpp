@@ -1,4 +1,4 @@
-// Bed friction (couple/friction.hpp): Manning's law on the bottom layer of points.
+// Bed friction (couple/friction.hpp): Manning's law on the water column over a bed.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -34,7 +34,7 @@ mpm::Particles<double, 2> sheet(int layers, double s, double u0) {
 
 }  // namespace
 
-TEST_CASE("bed friction decelerates the bottom layer as Manning's law says, and only it") {
+TEST_CASE("bed friction decelerates a sheet of water as Manning's law says") {
   const double s = 0.005, n = 0.012, u0 = 1.0, dt = 1e-3;
   const int layers = 10;  // 0.05 m of water
   std::vector<dem::RigidBody> bodies{plate()};
@@ -44,38 +44,39 @@ TEST_CASE("bed friction decelerates the bottom layer as Manning's law says, and 
   couple::BedFriction<double> f;
   f.configure(0, 2, 0.01, s);
   mpm::Particles<double, 2> p = sheet(layers, s, u0);
-  // du/dt = -k u^2, k = g n^2 / (h^(1/3) s): u(t) = u0 / (1 + k u0 t)
-  const double h = layers * s, k = kGravity * n * n / (std::cbrt(h) * s);
-  const int steps = 200;
+  // du/dt = -k u^2, k = g n^2 / h^(4/3) (tau_b = rho g n^2 u^2 / h^(1/3) on a column rho h):
+  // u(t) = u0 / (1 + k u0 t)
+  const double h = layers * s, k = kGravity * n * n / std::pow(h, 4.0 / 3);
+  const int steps = 500;
   for (int i = 0; i < steps; ++i) f.apply(p, bodies, params, dt);
   const double t = steps * dt, exact = u0 / (1 + k * u0 * t);
-  const std::size_t mid = std::size_t(int(1.0 / s) / 2);
-  MESSAGE("bottom layer u " << p.v[0][mid] << " m/s after " << t << " s, Manning " << exact);
-  CHECK(p.v[0][mid] == doctest::Approx(exact).epsilon(0.01));  // backward Euler, k u0 dt = 0.006
-  CHECK(p.v[0][mid] < 0.9 * u0);                               // it did decelerate
-  for (int layer = 1; layer < layers; ++layer)                 // the water above keeps its speed
-    CHECK(p.v[0][mid + std::size_t(layer * int(1.0 / s))] == u0);
+  const std::size_t row = std::size_t(int(1.0 / s)), mid = row / 2;
+  MESSAGE("sheet u " << p.v[0][mid] << " m/s after " << t << " s, Manning " << exact);
+  CHECK(p.v[0][mid] == doctest::Approx(exact).epsilon(1e-3));  // backward Euler, k u0 dt 3e-4
+  CHECK(p.v[0][mid] < 0.995 * u0);                             // it did decelerate
+  for (int layer = 1; layer < layers; ++layer)  // the whole column, as the depth-mean law
+    CHECK(p.v[0][mid + std::size_t(layer) * row] == doctest::Approx(p.v[0][mid]));
   CHECK(p.v[1][mid] == 0);  // along the bed only
 }
 
-TEST_CASE("a film one point thick on a slope reaches Manning's normal velocity") {
-  // gravity along a 1:20 bed against the friction of a film h = s thick:
-  // g S = g n^2 U^2 / (h^(1/3) s)  ->  U = h^(2/3) sqrt(S) / n  (Manning's formula, R = h)
-  const double s = 0.004, n = 0.01, S = 0.05, dt = 2e-3;
+TEST_CASE("a film on a slope reaches Manning's normal velocity") {
+  // gravity along a 1:20 bed against the friction of a film h = 4 s deep:
+  // g S = g n^2 U^2 / h^(4/3)  ->  U = h^(2/3) sqrt(S) / n  (Manning's formula, R = h)
+  const double s = 0.004, n = 0.01, S = 0.05, dt = 5e-3;
   std::vector<dem::RigidBody> bodies{plate()};
   couple::ContactParams cp;
   cp.manning = n;
   std::vector<couple::ContactParams> params{cp};
   couple::BedFriction<double> f;
   f.configure(0, 2, 0.02, s);
-  mpm::Particles<double, 2> p = sheet(1, s, 0.0);
-  for (int i = 0; i < 2000; ++i) {
+  mpm::Particles<double, 2> p = sheet(4, s, 0.0);
+  for (int i = 0; i < 6000; ++i) {  // 30 s: the time scale 1 / (k U) is 3 s
     for (std::size_t q = 0; q < p.size(); ++q) p.v[0][q] += dt * kGravity * S;
     f.apply(p, bodies, params, dt);
   }
-  const double U = std::pow(s, 2.0 / 3) * std::sqrt(S) / n;
+  const double U = std::pow(4 * s, 2.0 / 3) * std::sqrt(S) / n;
   MESSAGE("film velocity " << p.v[0][10] << " m/s, Manning's " << U);
-  CHECK(p.v[0][10] == doctest::Approx(U).epsilon(0.02));
+  CHECK(p.v[0][10] == doctest::Approx(U).epsilon(0.01));
 }
 
 TEST_CASE("bed friction never reverses the flow, however long the step") {
@@ -92,9 +93,11 @@ TEST_CASE("bed friction never reverses the flow, however long the step") {
     CHECK(p.v[0][q] > 0);
     CHECK(p.v[0][q] < 0.01);  // 4.2e-3 m/s: the root of u + dt k u^2 = u0
   }
-  // no friction where n = 0
+  // no friction where n = 0 (a body's beds are found once: its n is the scene's)
   params[0].manning = 0;
+  couple::BedFriction<double> none;
+  none.configure(0, 2, 0.01, 0.005);
   mpm::Particles<double, 2> r = sheet(1, 0.005, 2.0);
-  CHECK(f.apply(r, bodies, params, 1e-3).points == 0);
+  CHECK(none.apply(r, bodies, params, 1e-3).points == 0);
   CHECK(r.v[0][0] == 2.0);
 }
