@@ -21,7 +21,8 @@ TEST_CASE("flume validate --list names every case") {
   const Run r = run_flume({"validate", "--list"}, tmp.path());
   CAPTURE(describe(r));
   CHECK(r.exit_code == 0);
-  for (const char* c : {"flat", "runup", "impact", "slope", "dam_break", "bodies", "overtopping"}) {
+  for (const char* c :
+       {"flat", "runup", "impact", "slope", "dam_break", "bodies", "overtopping", "beach"}) {
     CAPTURE(c);
     CHECK(contains(r.out, c));
   }
@@ -146,4 +147,32 @@ TEST_CASE("flume validate's convergence ladder: error against cost, the Pareto f
   REQUIRE(again.exit_code == 0);
   CHECK(contains(again.err, "an earlier run's"));
   CHECK(read_file(tmp / "rep/validate.json") == js);
+}
+
+TEST_CASE("flume validate beach --quick: run-up against Synolakis' runs, the data fitted") {
+  TempDir tmp;
+  const Run r = run_flume({"validate", "beach", "--quick", "--schemes", "projection", "--threads",
+                           "2", "--no-ladders", "--out", "report"},
+                          tmp.path(), 600);
+  CAPTURE(describe(r));
+  REQUIRE(r.exit_code == 0);
+  const std::string md = read_file(tmp / "report/validation.md");
+  CHECK(contains(md, "## Run-up on a plane beach"));
+  CHECK(fs::exists(tmp / "report/beach.png"));
+  const json::Value js = read_json(tmp / "report/validate.json").at("beach");
+  // the 48 breaking runs of the table fit 1.08 (H/d)^0.57 with about 3 % scatter
+  const json::Value& fit = js.at("fit");
+  CHECK(fit.at("runs").get<int>() == 48);
+  CHECK(fit.at("a").get<double>() == doctest::Approx(1.08).epsilon(0.01));
+  CHECK(fit.at("b").get<double>() == doctest::Approx(0.57).epsilon(0.01));
+  CHECK(fit.at("scatter_pct").get<double>() < 4);
+  const json::Value& runs = js.at("projection").at("runs");
+  REQUIRE(runs.size() == 5);
+  double last = 0;
+  for (const json::Value& o : runs) {  // a higher wave runs higher up the beach
+    const double R = o.at("R_over_d").get<double>();
+    CAPTURE(o.at("eps").get<double>());
+    CHECK(R > last);
+    last = R;
+  }
 }

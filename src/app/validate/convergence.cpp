@@ -41,27 +41,43 @@ std::string order_text(const std::vector<const Rung*>& rs, const Ladder& l, doub
   return t;
 }
 
-// The points per cell of every ladder, beside its dx (ladder_dx).
+// The points per cell of a ladder that names none, beside its dx (ladder_dx).
 const std::vector<int> kLadderPpc = {4, 9};
+
+std::vector<double> dxs_of(const Ladder& l, const ValidateOptions& o) {
+  return l.dxs.empty() ? ladder_dx(o) : l.dxs;
+}
+const std::vector<int>& ppcs_of(const Ladder& l) {
+  return l.ppcs.empty() ? kLadderPpc : l.ppcs;
+}
+// the ladder's schemes that the options run, in the options' order
+std::vector<std::string> schemes_of(const Ladder& l, const ValidateOptions& o) {
+  if (l.schemes.empty()) return o.schemes;
+  std::vector<std::string> out;
+  for (const std::string& s : o.schemes)
+    if (std::find(l.schemes.begin(), l.schemes.end(), s) != l.schemes.end()) out.push_back(s);
+  return out;
+}
 
 // The ladder's runs (one study a scheme, its variants every dx and ppc) and each one's value,
 // in order scheme, ppc, dx. The rungs point into `runs`.
 std::vector<Rung> run_ladder(Validation& v, const Ladder& l, std::vector<std::vector<Run>>& runs) {
-  const std::vector<double> dxs = ladder_dx(v.opt);
-  runs.reserve(v.opt.schemes.size());  // the rungs point at them
+  const std::vector<double> dxs = dxs_of(l, v.opt);
+  const std::vector<std::string> schemes = schemes_of(l, v.opt);
+  runs.reserve(schemes.size());  // the rungs point at them
   std::vector<Rung> rungs;
-  for (const std::string& scheme : v.opt.schemes) {
+  for (const std::string& scheme : schemes) {
     Settings fixed = l.fixed;
     for (const auto& kv : scheme_settings(scheme)) fixed.push_back(kv);
     std::vector<Settings> given;
-    for (int ppc : kLadderPpc)
+    for (int ppc : ppcs_of(l))
       for (double dx : dxs) {
         given.push_back({{"dx", num(dx)}, {"ppc", std::to_string(ppc)}});
       }
     const std::string folder = l.folder.empty() ? "convergence_" + l.name : l.folder;
     runs.push_back(v.run_variants(l.scene, fixed, given, folder + "_" + scheme));
     std::size_t i = 0;
-    for (int ppc : kLadderPpc)
+    for (int ppc : ppcs_of(l))
       for (double dx : dxs) {
         Rung r{scheme, dx, ppc, &runs.back()[i++]};
         if (r.run->ok) r.value = l.value(*r.run);
@@ -151,7 +167,7 @@ std::string orders_text(const std::vector<Rung>& rungs, const std::vector<std::s
                         const Ladder& l, double ref) {
   std::string orders;
   for (const std::string& scheme : schemes)
-    for (int ppc : kLadderPpc) {
+    for (int ppc : ppcs_of(l)) {
       std::vector<const Rung*> rs;
       for (const Rung& r : rungs)
         if (r.scheme == scheme && r.ppc == ppc) rs.push_back(&r);
@@ -175,7 +191,7 @@ Figure speed_figure(const std::vector<Rung>& rungs, const Scores& sc,
            {},
            "set logscale xy\nset key top right"};
   for (const std::string& scheme : schemes)
-    for (int ppc : kLadderPpc) {
+    for (int ppc : ppcs_of(l)) {
       std::string title = scheme;
       title += ", ";
       title += std::to_string(ppc);
@@ -210,11 +226,13 @@ void Validation::convergence(const Ladder& l) {
   json::Value js, cheapest;
   md += rung_table(rungs, sc, l, js);
   md += cheapest_text(rungs, sc, cheapest);
-  const std::string orders = orders_text(rungs, opt.schemes, l, sc.ref);
+  const std::vector<std::string> schemes = schemes_of(l, opt);
+  const std::string orders = orders_text(rungs, schemes, l, sc.ref);
   if (!orders.empty())
     md += " Observed order of convergence in dx and Richardson limit: " + orders + ".";
+  if (!l.note.empty()) md += " " + l.note;
   md += "\n\n";
-  const Figure f = speed_figure(rungs, sc, opt.schemes, l);
+  const Figure f = speed_figure(rungs, sc, schemes, l);
   if (!f.series.empty()) md += figure(f, "convergence_" + l.name + ".png");
   results["convergence_" + l.name] = {{"quantity", l.quantity},
                                       {"reference", sc.ref_text},

@@ -31,11 +31,14 @@ std::string report_head(const ValidateOptions& opt, const std::string& date, int
   std::string cmd = "flume validate";  // the command that regenerates this report
   for (const std::string& c : opt.cases) cmd += " " + c;
   if (opt.quick) cmd += " --quick";
+  if (opt.fine) cmd += " --fine";
   if (opt.paddle != "goring") cmd += " --paddle " + opt.paddle;
   if (opt.schemes != ValidateOptions{}.schemes) cmd += " --schemes " + joined(opt.schemes);
   std::string md = "# flume validation report\n\nflume " + std::string(FLUME_VERSION) + " (build " +
                    kBuildId + "), " + date + ", " + std::to_string(threads) + " threads, ";
-  md += opt.quick ? "quick (coarse) runs" : "full runs";
+  md += opt.quick  ? "quick (coarse) runs"
+        : opt.fine ? "full runs with the finest cells"
+                   : "full runs";
   md += ", paddle " + opt.paddle + ". Regenerate with `" + cmd + "`.\n\n";
   md += schemes_note(opt.schemes);
   md += "## Criteria\n\n(listed at the end of each case)\n\n";

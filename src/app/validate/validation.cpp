@@ -112,9 +112,9 @@ std::string Validation::figure(const Figure& f, const std::string& file) const {
   return "(figure " + file + " not drawn: " + why + ")\n\n";
 }
 
-void Validation::criterion(bool evaluated, bool ok, const std::string& what) {
+void Validation::criterion(bool evaluated, bool ok, const std::string& what, double stated_dx) {
   if (!evaluated) {
-    md += "- not judged (coarse runs; stated for dx = 0.01 m): " + what + "\n";
+    md += "- not judged (coarse runs; stated for dx = " + num(stated_dx) + " m): " + what + "\n";
     return;
   }
   md += std::string("- ") + (ok ? "PASS" : "FAIL") + ": " + what + "\n";
@@ -205,6 +205,7 @@ const CaseInfo kCases[] = {
     {"bodies", "floating box draft and heave decay, debris block on a seawall", case_bodies},
     {"overtopping", "a seawall's overtopped volume against its freeboard, two routes",
      case_overtopping},
+    {"beach", "run-up on Synolakis' 1:19.85 beach against his laboratory runs", case_beach},
 };
 
 // The cases named on the command line (all for none); an unknown name is bad input.

@@ -65,6 +65,12 @@ struct Ladder {
   // scheme of the options.
   double reference_value = std::numeric_limits<double>::quiet_NaN();
   bool relative = true;  // error = 100 (value - ref) / |ref| [%]; else value - ref, already in %
+  // The ladder's resolutions [m], points per cell and schemes; empty: the options' (dx as above,
+  // 4 and 9 points per cell, each scheme of the options)
+  std::vector<double> dxs;
+  std::vector<int> ppcs;
+  std::vector<std::string> schemes;
+  std::string note;  // said after the table: why a scheme or a rung is left out
 };
 
 class Validation {
@@ -96,9 +102,10 @@ class Validation {
                                 const std::vector<Settings>& given, const std::string& folder);
   // The figure's markdown (or why it was not drawn); the PNG in report/file.
   std::string figure(const Figure& f, const std::string& file) const;
-  // A criterion stated for the paper's resolution: judged only when `evaluated` (the runs were
-  // made there), else listed as not judged.
-  void criterion(bool evaluated, bool ok, const std::string& what);
+  // A criterion stated for a resolution (the paper's, 0.01 m, unless `stated_dx` [m] says
+  // otherwise): judged only when `evaluated` (the runs were made there), else listed as not
+  // judged.
+  void criterion(bool evaluated, bool ok, const std::string& what, double stated_dx = 0.01);
   void criterion(bool ok, const std::string& what) { criterion(true, ok, what); }
 
   // One result of a case for one scheme, for the side-by-side table: its error and its cost.
@@ -141,7 +148,7 @@ std::string pct(double v);
 double runup_over_d(const Run& r);
 
 // The cases (one file a family: validate/flat.cpp, wall.cpp, slope.cpp, dam_break.cpp,
-// bodies.cpp, overtopping.cpp).
+// bodies.cpp, overtopping.cpp, beach.cpp).
 void case_flat(Validation& v);
 void case_runup(Validation& v);
 void case_impact(Validation& v);
@@ -149,6 +156,7 @@ void case_slope(Validation& v);
 void case_dam_break(Validation& v);
 void case_bodies(Validation& v);
 void case_overtopping(Validation& v);
+void case_beach(Validation& v);
 // The runup case's runs of `paper` with each fidelity switch (validate/fidelity.cpp): the
 // H/d = 0.3 wave placed in front of the wall, cell `dx` [m], water `depth` [m].
 void fidelity_runs(Validation& v, double dx, double depth);
