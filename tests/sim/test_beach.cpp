@@ -92,3 +92,31 @@ TEST_CASE("bed friction lowers the run-up on the beach; a free body refuses it")
           "free.lua")),
       doctest::Contains("body.manning: bed friction acts on fixed bodies only"), InputError);
 }
+
+TEST_CASE("run-up on a sloping face is the shoreline: the bed at the water's edge") {
+  // a film 0.04 m thick lying on a 1:2 slope (toe at x = 0.5 m), its upper edge at x = 1.1 m,
+  // where the bed stands 0.3 m: the sensor reads the bed where the water ends, not the top of
+  // the film 0.045 m above it (a vertical face's reading is its water's top: runup_wall.lua)
+  const SceneDesc d = scene::load_scene_string(
+      "flume  { length = 1.6, height = 0.6, dx = 0.02 }\n"
+      "slope  { x0 = 0.5, gradient = 0.5, name = \"bank\" }\n"
+      "water  { polygon = {{0.7, 0.1}, {1.1, 0.3}, {1.1 - 0.02, 0.3 + 0.04}, {0.7 - 0.02, 0.1 + "
+      "0.04}} }\n"
+      "runup  { body = \"bank\" }\n"
+      "solver { scheme = \"projection\" }\n"
+      "output { until_t = 0.01, every = 0.01 }\n",
+      "film.lua");
+  const Model m = compile(d);
+  State<double> s = make_state<double>(m);
+  Solver<double> solver(m, s);
+  solver.prime();
+  solver.step();
+  const auto& p = s.mpm.points();
+  double z_top = -1;  // the film's highest point
+  for (std::size_t i = 0; i < p.size(); ++i) z_top = std::max(z_top, double(p.x[1][i]));
+  const double R = s.loads[std::size_t(m.body_index("bank"))].top;
+  MESSAGE("shoreline " << R << " m, the water's edge on the bed 0.3 m, film top "
+                       << z_top + 0.5 * m.spacing << " m");
+  CHECK(std::abs(R - 0.3) < 0.5 * m.spacing);
+  CHECK(R < z_top - m.spacing);
+}

@@ -266,6 +266,7 @@ void case_beach(Validation& v) {
   l.reference = "the laboratory fit at H/d = 0.3, " + num(fit.at(0.3), 4);
   l.reference_value = fit.at(0.3);
   l.dxs = {0.02, 0.01, 0.005};
+  if (v.opt.fine) l.dxs.push_back(0.0025);  // about 25 min on 2 cores
   l.ppcs = {4};
   l.schemes = {"projection"};
   l.note =
