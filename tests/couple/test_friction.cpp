@@ -32,23 +32,35 @@ mpm::Particles<double, 2> sheet(int layers, double s, double u0) {
   return p;
 }
 
+// The plate as the only body, with Manning's n, and the friction over it: columns `cell` wide,
+// points `s` apart.
+struct Bed {
+  std::vector<dem::RigidBody> bodies{plate()};
+  std::vector<couple::ContactParams> params;
+  couple::BedFriction<double> f;
+  Bed(double n, double cell, double s) {
+    couple::ContactParams cp;
+    cp.manning = n;
+    params.push_back(cp);
+    f.configure(0, 2, cell, s);
+  }
+  couple::FrictionStats apply(mpm::Particles<double, 2>& p, double dt) {
+    return f.apply(p, bodies, params, dt);
+  }
+};
+
 }  // namespace
 
 TEST_CASE("bed friction decelerates a sheet of water as Manning's law says") {
   const double s = 0.005, n = 0.012, u0 = 1.0, dt = 1e-3;
   const int layers = 10;  // 0.05 m of water
-  std::vector<dem::RigidBody> bodies{plate()};
-  couple::ContactParams cp;
-  cp.manning = n;
-  std::vector<couple::ContactParams> params{cp};
-  couple::BedFriction<double> f;
-  f.configure(0, 2, 0.01, s);
+  Bed bed(n, 0.01, s);
   mpm::Particles<double, 2> p = sheet(layers, s, u0);
   // du/dt = -k u^2, k = g n^2 / h^(4/3) (tau_b = rho g n^2 u^2 / h^(1/3) on a column rho h):
   // u(t) = u0 / (1 + k u0 t)
   const double h = layers * s, k = kGravity * n * n / std::pow(h, 4.0 / 3);
   const int steps = 500;
-  for (int i = 0; i < steps; ++i) f.apply(p, bodies, params, dt);
+  for (int i = 0; i < steps; ++i) bed.apply(p, dt);
   const double t = steps * dt, exact = u0 / (1 + k * u0 * t);
   const std::size_t row = std::size_t(int(1.0 / s)), mid = row / 2;
   MESSAGE("sheet u " << p.v[0][mid] << " m/s after " << t << " s, Manning " << exact);
@@ -63,16 +75,11 @@ TEST_CASE("a film on a slope reaches Manning's normal velocity") {
   // gravity along a 1:20 bed against the friction of a film h = 4 s deep:
   // g S = g n^2 U^2 / h^(4/3)  ->  U = h^(2/3) sqrt(S) / n  (Manning's formula, R = h)
   const double s = 0.004, n = 0.01, S = 0.05, dt = 5e-3;
-  std::vector<dem::RigidBody> bodies{plate()};
-  couple::ContactParams cp;
-  cp.manning = n;
-  std::vector<couple::ContactParams> params{cp};
-  couple::BedFriction<double> f;
-  f.configure(0, 2, 0.02, s);
+  Bed bed(n, 0.02, s);
   mpm::Particles<double, 2> p = sheet(4, s, 0.0);
   for (int i = 0; i < 6000; ++i) {  // 30 s: the time scale 1 / (k U) is 3 s
     for (std::size_t q = 0; q < p.size(); ++q) p.v[0][q] += dt * kGravity * S;
-    f.apply(p, bodies, params, dt);
+    bed.apply(p, dt);
   }
   const double U = std::pow(4 * s, 2.0 / 3) * std::sqrt(S) / n;
   MESSAGE("film velocity " << p.v[0][10] << " m/s, Manning's " << U);
@@ -80,24 +87,17 @@ TEST_CASE("a film on a slope reaches Manning's normal velocity") {
 }
 
 TEST_CASE("bed friction never reverses the flow, however long the step") {
-  std::vector<dem::RigidBody> bodies{plate()};
-  couple::ContactParams cp;
-  cp.manning = 1.0;  // a very rough bed
-  std::vector<couple::ContactParams> params{cp};
-  couple::BedFriction<double> f;
-  f.configure(0, 2, 0.01, 0.005);
+  Bed rough(1.0, 0.01, 0.005);  // a very rough bed
   mpm::Particles<double, 2> p = sheet(1, 0.005, 2.0);
-  const couple::FrictionStats st = f.apply(p, bodies, params, 10.0);
+  const couple::FrictionStats st = rough.apply(p, 10.0);
   CHECK(st.points == long(p.size()));
   for (std::size_t q = 0; q < p.size(); ++q) {
     CHECK(p.v[0][q] > 0);
     CHECK(p.v[0][q] < 0.01);  // 4.2e-3 m/s: the root of u + dt k u^2 = u0
   }
-  // no friction where n = 0 (a body's beds are found once: its n is the scene's)
-  params[0].manning = 0;
-  couple::BedFriction<double> none;
-  none.configure(0, 2, 0.01, 0.005);
+  // no friction where n = 0
+  Bed smooth(0.0, 0.01, 0.005);
   mpm::Particles<double, 2> r = sheet(1, 0.005, 2.0);
-  CHECK(none.apply(r, bodies, params, 1e-3).points == 0);
+  CHECK(smooth.apply(r, 1e-3).points == 0);
   CHECK(r.v[0][0] == 2.0);
 }
