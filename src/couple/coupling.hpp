@@ -60,8 +60,9 @@ struct BodyContact {
   Vec2 force{0, 0};       // [N/m] sum of coupling forces on the body
   double torque = 0;      // [N m/m] about its centroid
   int contacts = 0;       // points in contact
-  double top = 0;         // [m] highest water touching the body (a point's top, its centre within
-                          //     one spacing of the surface); NaN if none
+  double top = 0;         // [m] highest point of its surface that the water wets (a point within
+                          //     one spacing of it: its foot raised by half its extent along the
+                          //     surface times |n_x|; a vertical face's water top); NaN if none
   long long leaks = 0;    // points inside its core polygon
   long long guarded = 0;  // points the guard put back on its surface (this step)
   // its contacts: the point forces [first, first + count) of the step's list (pressure sensors

@@ -5,7 +5,8 @@
 //   probes.csv          t, probe, z, u, w: grid velocity [m/s] at each probe point
 //   forces.csv          t, body, Fx, Fy, M: coupling force on the body [N/m] (Fy vertical) and
 //                       its moment [N m/m] about the sensor's point
-//   runup.csv           t, body, elevation: highest water touching the body above still water [m]
+//   runup.csv           t, body, elevation: highest point of the body's surface the water wets
+//                       above still water [m]: a vertical face's water top, a beach's shoreline
 //                       (summary.json's runup_max: the highest over every step, see sense())
 //   control_volumes.csv t, cv, points, volume, mean_speed, depth, froude
 //   fronts.csv          t, front, x: the farthest water within a band above the bed [m]
