@@ -33,11 +33,9 @@ json::Value describe(const Model& m) {
     const char* motion = b.motion == Motion::fixed       ? "fixed"
                          : b.motion == Motion::kinematic ? "kinematic"
                                                          : "free";
-    json::Value o = {{"name", b.name},
-                     {"kind", kind},
-                     {"motion", motion},
-                     {"sphero_radius", b.contact.sphero_radius},
-                     {"kn_per_m", b.contact.kn}};
+    json::Value o = {{"name", b.name},           {"kind", kind},
+                     {"motion", motion},         {"sphero_radius", b.contact.sphero_radius},
+                     {"kn_per_m", b.contact.kn}, {"manning", b.contact.manning}};
     if (b.trajectory) {
       o["theory"] = std::string(wave::to_string(b.trajectory->theory()));
       o["stroke"] = b.trajectory->stroke();
@@ -167,6 +165,8 @@ void info(const RunOptions& opt) {
               format("%.3g", b.trajectory->duration()) + " s";
     what += ", sphero-radius " + format("%g", b.contact.sphero_radius) + " m, k_n " +
             format("%.4g", b.contact.kn) + " N/m per m";
+    if (b.contact.manning > 0)
+      what += ", bed friction Manning n " + format("%g", b.contact.manning) + " s/m^(1/3)";
     line("body " + b.name, what);
   }
   for (const GaugeDef& g : desc.gauges) line("gauge " + g.name, "x = " + format("%g", g.x) + " m");

@@ -171,7 +171,8 @@ struct ValidateCommand {
         ->check(CLI::IsMember({"paper", "apic", "projection"}));
     cmd->add_flag("--fine", opt.fine,
                   "add the finest resolution (flat flume and run-up sweep at dx = 0.005: about "
-                  "three hours)");
+                  "three hours; the beach's sweep at dx = 0.005 and its ladder to 0.0025: about "
+                  "an hour under projection)");
     cmd->add_option("--out", opt.out,
                     "run folder: every run in runs/ below it, reused by a rerun; the report "
                     "too unless --report (default out/validate)");
