@@ -30,7 +30,7 @@
 // applies after G2P, to the points' velocities, which the next P2G hands to the grid; the bed's
 // reaction is not added to the body's loads (forces.csv): at n = 0.01 and 1 m/s under 0.1 m of
 // water it is 2 Pa, against the thousands of Pascals of the pressure. Free bodies take no
-// friction (scene error).
+// friction (scene error), nor does a piston (its beds would move).
 #pragma once
 
 #include <span>
@@ -42,28 +42,22 @@
 
 namespace flume::couple {
 
-struct FrictionStats {
-  long points = 0;       // points in a bottom layer this step
-  double max_decel = 0;  // [m/s^2] the largest |dv| / dt
-};
-
 template <class T>
 class BedFriction {
  public:
-  // x0 [m]: the left end of the flume; cell [m]: the column width the depth is read over;
-  // spacing [m]: the point spacing s
-  void configure(double x0, double x1, double cell, double spacing);
-  // true if any body has n > 0 (nothing to do otherwise)
-  static bool needed(std::span<const ContactParams> params);
-  FrictionStats apply(mpm::Particles<T, 2>& p, std::span<const dem::RigidBody> bodies,
-                      std::span<const ContactParams> params, double dt);
+  // x0, x1 [m]: the flume's ends; cell [m]: the column width the depth is read over; spacing
+  // [m]: the point spacing s. The beds are the fixed bodies' (params per body): they never move.
+  void configure(double x0, double x1, double cell, double spacing,
+                 std::span<const dem::RigidBody> bodies, std::span<const ContactParams> params);
+  // false when no fixed body has n > 0: apply() has nothing to do
+  bool any() const { return any_; }
+  // the step's friction on the points' velocities; returns the points it slowed
+  long apply(mpm::Particles<T, 2>& p, double dt);
 
  private:
-  void find_beds(std::span<const dem::RigidBody> bodies, std::span<const ContactParams> params);
-
   double x0_ = 0, cell_ = 1, spacing_ = 1;
   int nx_ = 1;
-  bool beds_found_ = false;
+  bool any_ = false;
   struct Bed {
     double z = -1e300;      // [m] the bed's surface over the column's centre (none: -1e300)
     double tx = 1, tz = 0;  // its tangent, pointing +x
@@ -71,6 +65,7 @@ class BedFriction {
   };
   std::vector<Bed> bed_;     // per column
   std::vector<double> top_;  // [m] per column: the highest point's top over the bed
+  std::vector<double> k_;    // [1/m] per column: g n^2 / h^(4/3), du/dt = -k |u| u
 };
 
 extern template class BedFriction<float>;

@@ -237,7 +237,7 @@ void SceneBuilder::water(const SourceLoc& loc, const Value& t) {
 void SceneBuilder::piston(const SourceLoc& loc, const Value& t) {
   Args a("piston", loc, t,
          {"x", "wave", "thickness", "top", "start", "calibrate", "name", "sphero_radius", "guard",
-          "kn", "gn", "gt", "manning"});
+          "kn", "gn", "gt"});
   PistonDef p;
   p.x = a.number("x", p.x);
   const Value* w = a.get("wave");

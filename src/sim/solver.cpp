@@ -72,15 +72,14 @@ Solver<T>::Solver(const Model& model, State<T>& state)
       s_(state),
       coupler_(model.spacing / std::sqrt(kPi), model.r_extend, 0.5 * model.spacing, model.spacing) {
   dt_floor_ = 1e-3 * model.dt_initial;
-  bed_friction_ = couple::BedFriction<T>::needed(state.contact);
-  if (bed_friction_)
-    friction_.configure(model.engine.walls.x0, model.engine.walls.x1, model.dx, model.spacing);
+  friction_.configure(model.engine.walls.x0, model.engine.walls.x1, model.dx, model.spacing,
+                      state.world.bodies(), state.contact);
 }
 
 // The beds' friction on the points' velocities after G2P (couple/friction.hpp).
 template <class T>
 void Solver<T>::apply_bed_friction(double dt) {
-  if (bed_friction_) friction_.apply(s_.mpm.points(), s_.world.bodies(), s_.contact, dt);
+  if (friction_.any()) friction_.apply(s_.mpm.points(), dt);
 }
 
 template <class T>

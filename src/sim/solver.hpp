@@ -79,8 +79,7 @@ class Solver {
   const Model& model_;
   State<T>& s_;
   couple::Coupler<T> coupler_;
-  couple::BedFriction<T> friction_;  // the beds' Manning friction (none: bed_friction_ false)
-  bool bed_friction_ = false;
+  couple::BedFriction<T> friction_;  // the beds' Manning friction
   void apply_bed_friction(double dt);
   std::vector<flow::FlowLoad> flow_loads_;  // pressure loads of the last projection, per body
   Profile profile_;

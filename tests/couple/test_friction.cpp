@@ -42,11 +42,9 @@ struct Bed {
     couple::ContactParams cp;
     cp.manning = n;
     params.push_back(cp);
-    f.configure(0, 2, cell, s);
+    f.configure(0, 2, cell, s, bodies, params);
   }
-  couple::FrictionStats apply(mpm::Particles<double, 2>& p, double dt) {
-    return f.apply(p, bodies, params, dt);
-  }
+  long apply(mpm::Particles<double, 2>& p, double dt) { return f.apply(p, dt); }
 };
 
 }  // namespace
@@ -89,8 +87,7 @@ TEST_CASE("a film on a slope reaches Manning's normal velocity") {
 TEST_CASE("bed friction never reverses the flow, however long the step") {
   Bed rough(1.0, 0.01, 0.005);  // a very rough bed
   mpm::Particles<double, 2> p = sheet(1, 0.005, 2.0);
-  const couple::FrictionStats st = rough.apply(p, 10.0);
-  CHECK(st.points == long(p.size()));
+  CHECK(rough.apply(p, 10.0) == long(p.size()));
   for (std::size_t q = 0; q < p.size(); ++q) {
     CHECK(p.v[0][q] > 0);
     CHECK(p.v[0][q] < 0.01);  // 4.2e-3 m/s: the root of u + dt k u^2 = u0
@@ -98,6 +95,7 @@ TEST_CASE("bed friction never reverses the flow, however long the step") {
   // no friction where n = 0
   Bed smooth(0.0, 0.01, 0.005);
   mpm::Particles<double, 2> r = sheet(1, 0.005, 2.0);
-  CHECK(smooth.apply(r, 1e-3).points == 0);
+  CHECK_FALSE(smooth.f.any());
+  CHECK(smooth.apply(r, 1e-3) == 0);
   CHECK(r.v[0][0] == 2.0);
 }
