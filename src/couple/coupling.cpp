@@ -88,7 +88,9 @@ void Coupler<T>::compute(const mpm::Engine<T>& mpm, std::span<dem::RigidBody> bo
         const double hh = double(pts.vol0[i] * (T(1) + pts.dJ[i])) / (4 * half);
         const double top = p.y() - (q.distance - rs) * q.normal.y() + hh * std::abs(q.normal.x());
         if (q.distance >= contact_reach) {
-          if (wet) hits.push_back({i, 0, 0, 0, 0, 0, 0, top, false, false});
+          if (wet)
+            hits.push_back({i, 0, 0, 0, 0, 0, 0, top, top - hh * std::abs(q.normal.x()),
+                            q.normal.x(), q.normal.y(), false, false});
           continue;
         }
         // overlap delta = r_sphero + r_mpm - d (Sec. 3.3.1)
@@ -103,6 +105,7 @@ void Coupler<T>::compute(const mpm::Engine<T>& mpm, std::span<dem::RigidBody> bo
         // the traction acts where the water meets the body: its dilated surface
         const Vec2 at = q.closest + rs * q.normal;
         hits.push_back({i, f.x(), f.y(), q.closest.x(), q.closest.y(), at.x(), at.y(), top,
+                        top - hh * std::abs(q.normal.x()), q.normal.x(), q.normal.y(),
                         q.distance < 0, true});
       }
     }
@@ -126,9 +129,97 @@ void Coupler<T>::compute(const mpm::Engine<T>& mpm, std::span<dem::RigidBody> bo
         if (touch) (*touch)[hit.point] = 1;
       }
     bc.count = point_forces.size() - bc.first;
-    if (!(bc.top > std::numeric_limits<double>::lowest()))
+    if (!(bc.top > std::numeric_limits<double>::lowest())) {
       bc.top = std::numeric_limits<double>::quiet_NaN();
+      continue;
+    }
+    // The highest points' tops again, from where the water's volume ends above them. Half the
+    // spacing is a point's extent only while the points keep their lattice: water rising at a
+    // wall stretches it, at H/d 0.3 to 1.9 spacings between rows and 0.6 across, and the top
+    // row then stands 0.9 spacings below the surface, not 0.5 (the run-up read 1.7 % low at
+    // dx 0.01 m). The points' volume says where the surface is, however they are arranged.
+    // Points more than a spacing below the highest keep their reading.
+    const double old_top = bc.top, band = 2 * half_;
+    bc.top = std::numeric_limits<double>::lowest();
+    for (int ci = 0; ci < nc; ++ci)
+      for (const Hit& hit : per_block_[std::size_t(ci)]) {
+        double top = hit.top;
+        const double slope = std::abs(hit.nx);
+        if (top >= old_top - band && slope >= 1e-3) {
+          const Vec2 p(double(pts.x[0][hit.point]), double(pts.x[1][hit.point]));
+          const Vec2 t = hit.nx > 0 ? Vec2(-hit.nz, hit.nx) : Vec2(hit.nz, -hit.nx);  // upwards
+          const double e = volume_top(mpm, shape, p, t);
+          if (std::isfinite(e)) top = hit.foot + e * slope;
+        }
+        bc.top = std::max(bc.top, top);
+      }
   }
+}
+
+namespace {
+
+// The quadratic B-spline (cell width 1) and its integral from -inf to x.
+double bspline(double x) {
+  x = std::abs(x);
+  if (x < 0.5) return 0.75 - x * x;
+  if (x < 1.5) return 0.5 * (1.5 - x) * (1.5 - x);
+  return 0;
+}
+double bspline_cdf(double x) {
+  if (x <= -1.5) return 0;
+  if (x < -0.5) return (x + 1.5) * (x + 1.5) * (x + 1.5) / 6;
+  if (x <= 0.5) return 0.5 + 0.75 * x - x * x * x / 3;
+  if (x < 1.5) return 1 - (1.5 - x) * (1.5 - x) * (1.5 - x) / 6;
+  return 1;
+}
+
+}  // namespace
+
+// The density phi(y) = sum_q V_q B((x_q - y_x)/k) B((z_q - y_z)/k) / k^2 over the open share of
+// the kernel, F(delta / k) with delta the distance of y to the body's dilated surface (exact for
+// a face along a grid axis): 1 inside uniform water up to the face, 1/2 on a plane surface across
+// it (the B-spline is symmetric). k = 2 spacings keeps phi smooth for rows up to two spacings
+// apart. Scanned from p along t in 1/16 spacings, up to 4 spacings.
+template <class T>
+double Coupler<T>::volume_top(const mpm::Engine<T>& mpm, const dem::PosedShape& shape,
+                              const Vec2& p, const Vec2& t) {
+  const double sp = 2 * half_, k = 2 * sp, reach = 1.5 * k, span = 4 * sp;
+  const auto& pts = mpm.points();
+  const auto& blocks = mpm.point_blocks();
+  const auto& order = mpm.order();
+  const Vec2 end = p + span * t;
+  const double x0 = std::min(p.x(), end.x()) - reach, x1 = std::max(p.x(), end.x()) + reach;
+  const double z0 = std::min(p.y(), end.y()) - reach, z1 = std::max(p.y(), end.y()) + reach;
+  select_blocks(mpm, x0, x1, z0, z1);
+  near_.clear();
+  for (const int c : candidates_) {
+    const mpm::PointBlock& pb = blocks[std::size_t(c)];
+    for (std::uint32_t j = pb.begin; j < pb.end; ++j) {
+      const std::uint32_t i = order[j];
+      const double x = double(pts.x[0][i]), z = double(pts.x[1][i]);
+      if (x <= x0 || x >= x1 || z <= z0 || z >= z1) continue;
+      near_.push_back(x), near_.push_back(z);
+      near_.push_back(double(pts.vol0[i] * (T(1) + pts.dJ[i])));
+    }
+  }
+  const double rs = shape.sphero_radius();
+  auto phi = [&](const Vec2& y) {
+    const double open = bspline_cdf((shape.query(y).distance - rs) / k);
+    if (!(open > 1e-3)) return 0.0;
+    double sum = 0;
+    for (std::size_t n = 0; n < near_.size(); n += 3)
+      sum += near_[n + 2] * bspline((near_[n] - y.x()) / k) * bspline((near_[n + 1] - y.y()) / k);
+    return sum / (k * k * open);
+  };
+  const double step = sp / 16;
+  double s0 = 0, f0 = phi(p);
+  if (!(f0 >= 0.5)) return std::numeric_limits<double>::quiet_NaN();
+  for (int n = 1; n <= 64; ++n) {
+    const double s1 = n * step, f1 = phi(p + s1 * t);
+    if (f1 < 0.5) return s0 + (f0 - 0.5) / (f0 - f1) * step;
+    s0 = s1, f0 = f1;
+  }
+  return span;
 }
 
 template <class T>

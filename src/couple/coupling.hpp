@@ -62,7 +62,8 @@ struct BodyContact {
   int contacts = 0;       // points in contact
   double top = 0;         // [m] highest point of its surface that the water wets (a point within
                           //     one spacing of it: its foot raised by half its extent along the
-                          //     surface times |n_x|; a vertical face's water top); NaN if none
+                          //     surface times |n_x|; a vertical face's water top, where the
+                          //     water's volume ends, Coupler::volume_top); NaN if none
   long long leaks = 0;    // points inside its core polygon
   long long guarded = 0;  // points the guard put back on its surface (this step)
   // its contacts: the point forces [first, first + count) of the step's list (pressure sensors
@@ -111,6 +112,8 @@ class Coupler {
     double cx, cz;  // contact point (on the core boundary)
     double ax, az;  // where the traction acts on the water (the dilated surface)
     double top;     // point top elevation
+    double foot;    // [m] elevation of its foot on the body's surface
+    double nx, nz;  // the surface's outward normal there
     bool leak;
     bool contact;  // in contact (else only wet: within reach for the run-up)
   };
@@ -121,6 +124,13 @@ class Coupler {
     double ix, iz;  // impulse on the point, m dv [N s/m]
     double cx, cz;  // contact point on the core boundary
   };
+  // [m] how far from the point p, along the body's surface upwards (the unit vector t), the
+  // water's volume ends: where the points' volume density, smoothed with a quadratic B-spline of
+  // two spacings and normalised by the part of the kernel outside the body, falls to 1/2; NaN
+  // where it is below 1/2 at p (a film or a drop thinner than the kernel)
+  double volume_top(const mpm::Engine<T>& mpm, const dem::PosedShape& shape, const Vec2& p,
+                    const Vec2& t);
+  std::vector<double> near_;  // volume_top's neighbours: x, z, volume
   // the point blocks whose points can lie within the box [x0, x1] x [z0, z1] (to candidates_)
   void select_blocks(const mpm::Engine<T>& mpm, double x0, double x1, double z0, double z1);
   std::vector<int> candidates_;              // point-block indices near the body

@@ -32,7 +32,7 @@ force  { body = "wall" }
 runup  { body = "wall" }
 overtopping { body = "wall" }
 probe  { x = 0.3, z = { 0.02, 0.06 }, name = "V1" }
-output { until_t = 0.4, every = 0.01, frames = true }
+output { until_t = param("until", 0.4), every = 0.01, frames = true }
 render { size = { 160, 96 } }
 solver { scheme = scheme }
 )";
@@ -187,16 +187,25 @@ TEST_CASE("a run-up peak between output times, before the checkpoint, survives t
   // must carry it, or the resumed run reports a lower run-up
   TempDir tmp;
   write_file(tmp / "splash.lua", kSplash);
-  const long long steps = reference(tmp, "paper");
-  const json::Value ref = summary(tmp / "ref_paper").at("runup").at(0);
-  const double t_peak = ref.at("t_runup_max").get<double>();
+  reference(tmp, "paper");
+  const double t_peak =
+      summary(tmp / "ref_paper").at("runup").at(0).at("t_runup_max").get<double>();
   const double every = 0.01;  // the scene's output.every [s]
   const double phase = t_peak / every - std::floor(t_peak / every);
   CAPTURE(t_peak);
   REQUIRE(phase > 0.01);  // not at an output time: only the per-step sensing sees it
   REQUIRE(phase < 0.99);
-  // one checkpoint, 5 steps before the end (the splash peaks in its last output interval)
-  std::vector<std::string> args = {"run", "splash.lua", "--set", "scheme=paper", "--out", "run"};
+  // the same run ended at the output time after the peak, so that the peak falls in its last
+  // output interval; one checkpoint 5 steps before its end, killed 2 steps before it
+  const std::string until = "until=" + std::to_string(every * std::ceil(t_peak / every));
+  std::vector<std::string> ref = {"run",   "splash.lua", "--set", "scheme=paper", "--set", until,
+                                  "--out", "ref_end",    "-q",    "--threads",    "1"};
+  REQUIRE(run_flume(ref, tmp.path(), passive()).exit_code == 0);
+  CHECK(json::dump(summary(tmp / "ref_end").at("runup")) ==
+        json::dump(summary(tmp / "ref_paper").at("runup")));
+  const long long steps = (long long)summary(tmp / "ref_end").at("steps").get<double>();
+  std::vector<std::string> args = {"run",   "splash.lua", "--set", "scheme=paper",
+                                   "--set", until,        "--out", "run"};
   args.insert(args.end(),
               {"-q", "--threads", "1", "--checkpoint-steps", std::to_string(steps - 5)});
   args.insert(args.end(), {"--test-signal", std::to_string(steps - 2) + ":kill"});
@@ -212,8 +221,8 @@ TEST_CASE("a run-up peak between output times, before the checkpoint, survives t
   REQUIRE(t_ck > t_peak);
   REQUIRE(t_ck < every * std::ceil(t_peak / every));
   CHECK(json::dump(summary(tmp / "run").at("runup")) ==
-        json::dump(summary(tmp / "ref_paper").at("runup")));
-  CHECK(read_file(tmp / "run" / "runup.csv") == read_file(tmp / "ref_paper" / "runup.csv"));
+        json::dump(summary(tmp / "ref_end").at("runup")));
+  CHECK(read_file(tmp / "run" / "runup.csv") == read_file(tmp / "ref_end" / "runup.csv"));
 }
 
 TEST_CASE("a damaged newest checkpoint is refused and the one before it resumes the run") {

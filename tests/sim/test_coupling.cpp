@@ -85,3 +85,40 @@ TEST_CASE("a generated wave runs up the seawall; no point passes the paddle or t
   CHECK(std::abs(R - su_mirie) / su_mirie < 0.10);
   CHECK(r.state.leaks == 0);
 }
+
+TEST_CASE("a wall's run-up is where the water's volume ends, however its points are arranged") {
+  // a block of still water 0.2 m deep against a wall at x = 1 m, its points then stretched as
+  // water rising at a wall stretches them: rows lambda spacings apart, columns 1/lambda apart
+  // (the same area each). The surface stands at lambda 0.2 m; the top row lambda / 2 spacings
+  // below it, so "top point + half a spacing" reads (lambda - 1) / 2 spacings low
+  for (const double lambda : {1.0, 1.4, 1.8}) {
+    CAPTURE(lambda);
+    const SceneDesc d = scene::load_scene_string(
+        "flume  { length = 1.0, height = 0.6, dx = 0.02 }\n"
+        "water  { polygon = {{0.6, 0}, {1.0, 0}, {1.0, 0.2}, {0.6, 0.2}} }\n"
+        "wall   { x = 1.0, name = \"wall\" }\n"
+        "runup  { body = \"wall\" }\n"
+        "solver { scheme = \"projection\" }\n"
+        "output { until_t = 0.01, every = 0.01 }\n",
+        "stretched.lua");
+    const Model m = compile(d);
+    State<double> s = make_state<double>(m);
+    auto& p = s.mpm.points();
+    double z_top = -1;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      p.x[0][i] = 1.0 - (1.0 - p.x[0][i]) / lambda;
+      p.x[1][i] *= lambda;
+      z_top = std::max(z_top, p.x[1][i]);
+    }
+    s.mpm.moved();
+    Solver<double> solver(m, s);
+    solver.prime();
+    const double top = s.loads[std::size_t(m.body_index("wall"))].top, surface = lambda * 0.2;
+    const double sp = m.spacing, lattice = z_top + 0.5 * sp;
+    MESSAGE("stretch " << lambda << ": run-up reads " << (top - surface) / sp
+                       << " spacings from the surface; top point + half a spacing "
+                       << (lattice - surface) / sp);
+    CHECK(std::abs(top - surface) < 0.1 * sp);
+    if (lambda > 1.5) CHECK(lattice < surface - 0.35 * sp);
+  }
+}
