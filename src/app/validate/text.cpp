@@ -119,7 +119,9 @@ std::string flat_intro(const std::string& paddle) {
 std::string runup_intro(const std::string& paddle, double dx) {
   std::string md = "## Run-up on a vertical wall (d = 0.2 m, dx = " + num(dx) + " m)\n\n";
   md +=
-      "Maximum run-up R (the highest water within one point spacing of the wall, every step) "
+      "Maximum run-up R (the highest water within one point spacing of the wall, every step, "
+      "read where the points' volume ends above the highest of them: water rising at a wall "
+      "stretches the points' lattice, and the top point plus half a spacing would read low) "
       "against Su & Mirie (1980) R/d = 2 eps + eps^2/2 + 3/4 eps^3, the Chan & Street (1970) "
       "experiments and their SUMMAC points. Paper (Ren et al.): 0.87-3.65 % deviation.\n\n"
       "Two incident waves. **wave**: the exact (Euler) solitary wave of height H placed in the "
