@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/bspline.hpp"
+
 namespace flume::couple {
 
 template <class T>
@@ -156,25 +158,6 @@ void Coupler<T>::compute(const mpm::Engine<T>& mpm, std::span<dem::RigidBody> bo
   }
 }
 
-namespace {
-
-// The quadratic B-spline (cell width 1) and its integral from -inf to x.
-double bspline(double x) {
-  x = std::abs(x);
-  if (x < 0.5) return 0.75 - x * x;
-  if (x < 1.5) return 0.5 * (1.5 - x) * (1.5 - x);
-  return 0;
-}
-double bspline_cdf(double x) {
-  if (x <= -1.5) return 0;
-  if (x < -0.5) return (x + 1.5) * (x + 1.5) * (x + 1.5) / 6;
-  if (x <= 0.5) return 0.5 + 0.75 * x - x * x * x / 3;
-  if (x < 1.5) return 1 - (1.5 - x) * (1.5 - x) * (1.5 - x) / 6;
-  return 1;
-}
-
-}  // namespace
-
 // The density phi(y) = sum_q V_q B((x_q - y_x)/k) B((z_q - y_z)/k) / k^2 over the open share of
 // the kernel, F(delta / k) with delta the distance of y to the body's dilated surface (exact for
 // a face along a grid axis): 1 inside uniform water up to the face, 1/2 on a plane surface across
@@ -204,11 +187,12 @@ double Coupler<T>::volume_top(const mpm::Engine<T>& mpm, const dem::PosedShape& 
   }
   const double rs = shape.sphero_radius();
   auto phi = [&](const Vec2& y) {
-    const double open = bspline_cdf((shape.query(y).distance - rs) / k);
+    const double open = quadratic_bspline_cdf((shape.query(y).distance - rs) / k);
     if (!(open > 1e-3)) return 0.0;
     double sum = 0;
     for (std::size_t n = 0; n < near_.size(); n += 3)
-      sum += near_[n + 2] * bspline((near_[n] - y.x()) / k) * bspline((near_[n + 1] - y.y()) / k);
+      sum += near_[n + 2] * quadratic_bspline((near_[n] - y.x()) / k) *
+             quadratic_bspline((near_[n + 1] - y.y()) / k);
     return sum / (k * k * open);
   };
   const double step = sp / 16;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/bspline.hpp"
 #include "core/error.hpp"
 
 namespace flume::flow {
@@ -27,23 +28,15 @@ inline Stencil stencil(double f) {
   return s;
 }
 
-// Integral of the quadratic B-spline from -inf to x (x in cells).
-double bspline_cdf(double x) {
-  if (x <= -1.5) return 0;
-  if (x < -0.5) return (x + 1.5) * (x + 1.5) * (x + 1.5) / 6;
-  if (x <= 0.5) return 0.5 + 0.75 * x - x * x * x / 3;
-  if (x < 1.5) return 1 - (1.5 - x) * (1.5 - x) * (1.5 - x) / 6;
-  return 1;
-}
-
-// Its inverse on (0, 1), by bisection (monotone; 40 halvings of [-1.5, 1.5] reach 3e-12).
+// The inverse of the quadratic B-spline's integral on (0, 1), by bisection (monotone; 40 halvings
+// of [-1.5, 1.5] reach 3e-12).
 double bspline_cdf_inverse(double f) {
   if (f <= 0) return -1.5;
   if (f >= 1) return 1.5;
   double lo = -1.5, hi = 1.5;
   for (int it = 0; it < 40; ++it) {
     const double mid = 0.5 * (lo + hi);
-    (bspline_cdf(mid) < f ? lo : hi) = mid;
+    (quadratic_bspline_cdf(mid) < f ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
 }
