@@ -32,16 +32,15 @@ template <class T>
 double Projection<T>::face_jump(const std::vector<double>& q, int a, int b) const {
   const bool wa = a >= 0 && water_[std::size_t(a)], wb = b >= 0 && water_[std::size_t(b)];
   if (wa && wb) return q[std::size_t(b)] - q[std::size_t(a)];
-  if (wa)
-    return -q[std::size_t(a)] / theta(frac_[std::size_t(a)], b >= 0 ? frac_[std::size_t(b)] : 0.0);
-  return q[std::size_t(b)] / theta(frac_[std::size_t(b)], a >= 0 ? frac_[std::size_t(a)] : 0.0);
+  if (wa) return -q[std::size_t(a)] / theta(a, b);
+  return q[std::size_t(b)] / theta(b, a);
 }
 
 template <class T>
 void Projection<T>::project(double dt) {
   const int nx = g_.nx, nz = g_.nz;
   const double h = g_.h, rho = cfg_.rho0;
-  // --- water cells: fraction >= 1/2 and at least one open face ------------------------------
+  // --- water cells: the surface above the centre (fraction >= 1/2) and an open face -------
   int n = 0;
   for (int k = 0; k < nz; ++k)
     for (int i = 0; i < nx; ++i) {
@@ -49,7 +48,7 @@ void Projection<T>::project(double dt) {
       const double open =
           u_.open[std::size_t(g_.uface(i, k))] + u_.open[std::size_t(g_.uface(i + 1, k))] +
           w_.open[std::size_t(g_.wface(i, k))] + w_.open[std::size_t(g_.wface(i, k + 1))];
-      water_[c] = frac_[c] >= 0.5 && open > 0;
+      water_[c] = surface_distance(long(c)) >= 0 && open > 0;
       index_[c] = water_[c] ? n++ : -1;
     }
   stats_.water_cells = n;
@@ -91,7 +90,7 @@ void Projection<T>::project(double dt) {
           if (s == 2) sys_.down[r] = nb;
           if (s == 3) sys_.up[r] = nb, sys_.az[r] = -wf;
         } else {
-          diag += wf / theta(frac_[c], inside ? frac_[nc] : 0.0);
+          diag += wf / theta(long(c), inside ? long(nc) : -1L);
         }
       }
       sys_.diag[r] = diag;

@@ -1,6 +1,7 @@
 #include "flow/projection.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/bspline.hpp"
@@ -41,6 +42,17 @@ double bspline_cdf_inverse(double f) {
   return 0.5 * (lo + hi);
 }
 
+// the B-spline's mass in each slice of the kernel's reach, kSubLayers a cell from 1.5 cells
+// below the centre (Projection::open_profile's slices)
+const std::array<double, 3 * CutSlices::kSubLayers> kSliceMass = [] {
+  std::array<double, 3 * CutSlices::kSubLayers> m{};
+  for (std::size_t j = 0; j < m.size(); ++j) {
+    const double z0 = -1.5 + double(j) / CutSlices::kSubLayers;
+    m[j] = quadratic_bspline_cdf(z0 + 1.0 / CutSlices::kSubLayers) - quadratic_bspline_cdf(z0);
+  }
+  return m;
+}();
+
 constexpr int kStrip = 8;  // [cells] strips of P2G that run in parallel (stencils reach 2 cells)
 
 }  // namespace
@@ -62,29 +74,92 @@ void Projection<T>::configure(const FlowConfig& cfg) {
   vol_.assign(nc, 0);
   frac_.assign(nc, 0);
   water_.assign(nc, 0);
+  plain_.assign(nc, 1);
+  surf_.assign(nc, 0);
   index_.assign(nc, -1);
   pcell_.assign(nc, 0);
 }
 
 template <class T>
 void Projection<T>::solids(std::span<const dem::RigidBody> bodies) {
-  solids_.update(g_, bodies, u_, w_, cell_solid_);
-  // the open share of each cell's volume kernel: the B-spline's cell integrals (1/6, 2/3, 1/6)
-  // over the 3 x 3 neighbourhood, times the open part of each neighbour
-  static constexpr double K[3] = {1.0 / 6, 2.0 / 3, 1.0 / 6};
+  solids_.update(g_, bodies, u_, w_, cell_solid_, cut_);
+  // the open share of each cell's volume kernel: over the 3 x 3 neighbourhood, the B-spline's
+  // integral over the open part of each neighbour (open_profile); a kernel with no solid in
+  // reach (and inside the flume box) is plain: 1
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < g_.nz; ++k)
     for (int i = 0; i < g_.nx; ++i) {
+      const std::size_t c = std::size_t(g_.cell(i, k));
+      bool plain = i > 0 && i < g_.nx - 1 && k > 0 && k < g_.nz - 1;
+      for (int b = -1; b <= 1 && plain; ++b)
+        for (int a = -1; a <= 1 && plain; ++a)
+          plain = cell_solid_[std::size_t(g_.cell(i + a, k + b))] <= 0;
+      plain_[c] = plain;
+      if (plain) {
+        open_k_[c] = 1;
+        continue;
+      }
+      double W[kProfile];
+      open_profile(i, k, W);
       double open = 0;
-      for (int a = -1; a <= 1; ++a)
-        for (int b = -1; b <= 1; ++b) {
-          const int ii = i + a, kk = k + b;
-          const bool inside = ii >= 0 && ii < g_.nx && kk >= 0 && kk < g_.nz;
-          const double o = inside ? 1 - cell_solid_[std::size_t(g_.cell(ii, kk))] : 0.0;
-          open += K[a + 1] * K[b + 1] * o;
-        }
-      open_k_[std::size_t(g_.cell(i, k))] = open;
+      for (int m = 0; m < kProfile; ++m) open += W[m] * kSliceMass[std::size_t(m)];
+      open_k_[c] = open;
     }
+}
+
+// The kernel's open part of cell (i, k) by height: W[m] is the open share (weighted across
+// the three columns by the B-spline's cell integrals 1/6, 2/3, 1/6) of slice m of the
+// neighbourhood's three rows, kSubLayers a row from the bottom, m = 0 at 1.5 cells below the
+// centre. Outside the flume box is solid.
+template <class T>
+void Projection<T>::open_profile(int i, int k, double* W) const {
+  static constexpr double K[3] = {1.0 / 6, 2.0 / 3, 1.0 / 6};
+  constexpr int ns = CutSlices::kSubLayers;
+  for (int m = 0; m < kProfile; ++m) W[m] = 0;
+  for (int b = -1; b <= 1; ++b) {
+    const int kk = k + b;
+    if (kk < 0 || kk >= g_.nz) continue;
+    for (int a = -1; a <= 1; ++a) {
+      const int ii = i + a;
+      if (ii < 0 || ii >= g_.nx) continue;
+      const std::size_t n = std::size_t(g_.cell(ii, kk));
+      double* row = W + (b + 1) * ns;
+      const int at = cut_.at[n];
+      if (at >= 0) {
+        const double* sl = &cut_.slices[std::size_t(at) * ns];
+        for (int j = 0; j < ns; ++j) row[j] += K[a + 1] * (1 - sl[j]);
+      } else {
+        const double o = 1 - cell_solid_[n];
+        for (int j = 0; j < ns; ++j) row[j] += K[a + 1] * o;
+      }
+    }
+  }
+}
+
+// The signed distance s [cells] from the centre of cell c up to a level surface whose water,
+// filling the open part of the kernel's reach below it, holds the cell's kernel volume: the
+// root of G(s) = vol, G(s) the B-spline's integral over the open part below s (monotone). With
+// no solid in reach G is the B-spline's integral F itself, and s = F^-1(vol): the plane-surface
+// relation of the header. A bed in reach (solid below the water) is then not mistaken for air,
+// and a wall beside it only scales G, as before. -1.5 for no water, 1.5 for a full kernel.
+template <class T>
+double Projection<T>::cut_distance(std::size_t c) const {
+  const double v = vol_[c];
+  if (v <= 0) return -1.5;
+  const int i = int(c % std::size_t(g_.nx)), k = int(c / std::size_t(g_.nx));
+  double W[kProfile];
+  open_profile(i, k, W);
+  double below = 0;  // G at the bottom of slice m
+  for (int m = 0; m < kProfile; ++m) {
+    const double part = W[m] * kSliceMass[std::size_t(m)];
+    if (part > 0 && below + part >= v) {
+      const double z0 = -1.5 + double(m) / CutSlices::kSubLayers;
+      const double s = bspline_cdf_inverse(quadratic_bspline_cdf(z0) + (v - below) / W[m]);
+      return std::clamp(s, z0, z0 + 1.0 / CutSlices::kSubLayers);
+    }
+    below += part;
+  }
+  return 1.5;
 }
 
 template <class T>
@@ -182,8 +257,11 @@ void Projection<T>::transfer_to_grid(const Points& p) {
     u_.vel[f] = u_.mass[f] > 0 ? u_.vel[f] / u_.mass[f] : 0.0;
   for (std::size_t f = 0; f < w_.vel.size(); ++f)
     w_.vel[f] = w_.mass[f] > 0 ? w_.vel[f] / w_.mass[f] : 0.0;
-  for (std::size_t c = 0; c < vol_.size(); ++c)
+#pragma omp parallel for schedule(static)
+  for (std::size_t c = 0; c < vol_.size(); ++c) {
     frac_[c] = open_k_[c] > 1e-3 ? vol_[c] / open_k_[c] : 0.0;
+    surf_[c] = plain_[c] ? 0.0 : cut_distance(c);
+  }
   if (cfg_.flip > 0) u_.prev = u_.vel, w_.prev = w_.vel;
 }
 
@@ -221,13 +299,26 @@ void Projection<T>::add_forces(double dt) {
       w_, g_.nx, g_.nz + 1, [&](int i, int k) { return g_.wface(i, k); }, gz);
 }
 
-// The distance, in cells, from a water cell's centre to the free surface towards its air
-// neighbour. F^-1 of each cell's fraction (the plane-surface relation, see the header) is the
-// signed distance phi of its centre to the surface (> 0 in the water).
+// The signed distance phi [cells] of cell c's centre to the free surface (> 0 in the water):
+// F^-1 of its fraction (the plane-surface relation, see the header); where a solid is in the
+// kernel's reach, the larger of that and the cut distance. The cut distance is the one to
+// trust over a bed; the fraction, over the open part alone, where the solid is above the water
+// (a body's bottom: the water's level there is the body's, not a free surface's, and the points
+// kept a quarter spacing off the solid leave its thin open parts short of the level). A cell
+// outside the grid (c < 0) is empty.
 template <class T>
-double Projection<T>::theta(double f_water, double f_air) const {
-  const double s_water = bspline_cdf_inverse(std::min(f_water, 1.0));
-  const double s_air = bspline_cdf_inverse(std::max(f_air, 0.0));
+double Projection<T>::surface_distance(long c) const {
+  if (c < 0) return -1.5;
+  const std::size_t u = std::size_t(c);
+  const double plane = bspline_cdf_inverse(std::min(frac_[u], 1.0));
+  return plain_[u] ? plane : std::max(plane, surf_[u]);
+}
+
+// The distance, in cells, from a water cell's centre to the free surface towards its air
+// neighbour (-1: outside the grid).
+template <class T>
+double Projection<T>::theta(long water, long air) const {
+  const double s_water = surface_distance(water), s_air = surface_distance(air);
   // both within the kernel's reach of the surface: the zero of phi, linear between the centres
   // (Gibou et al. 2002, Eq. 9); a sloping surface crosses a face's line anywhere between them
   // (a water cell's fraction is at least 1/2, so s_water >= 0 but for the bisection's last
@@ -486,10 +577,11 @@ std::size_t Projection<T>::bytes() const {
   };
   return face(u_) + face(w_) +
          (cell_solid_.capacity() + open_k_.capacity() + vol_.capacity() + frac_.capacity() +
-          pcell_.capacity() + pvec_.capacity() + ustar_.capacity()) *
+          surf_.capacity() + cut_.slices.capacity() + pcell_.capacity() + pvec_.capacity() +
+          ustar_.capacity()) *
              sizeof(double) +
-         (index_.capacity()) * sizeof(int) + water_.capacity() +
-         sys_.size() * (5 * sizeof(double) + 4 * sizeof(int)) +
+         (index_.capacity() + cut_.at.capacity()) * sizeof(int) + water_.capacity() +
+         plain_.capacity() + sys_.size() * (5 * sizeof(double) + 4 * sizeof(int)) +
          strip_pts_.capacity() * sizeof(std::uint32_t);
 }
 

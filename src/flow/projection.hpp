@@ -22,6 +22,14 @@
 // crosses the line between a water and an air cell where s, linear between them, is zero
 // (theta = s_w / (s_w - s_a)), to within the points' own noise: the ghost-fluid condition p = 0
 // then sits on the surface itself, not at a cell boundary, for any slope of the surface.
+// Where a solid is in the kernel's reach, s is the level whose water, filling the kernel's
+// open part below it, holds the cell's kernel volume (the open part by height from the cut
+// cells' slices, flow/solids.hpp): a bed under the water fills the kernel's lower rows, and the
+// fraction over the open part alone would read the surface there up to half a cell low (still
+// water then ran up a 1:15 beach at 0.19 m/s). A wall beside the water only scales the kernel,
+// and s is the plain relation's of vol / open share, as without the slices. A cut cell takes
+// the larger of the two distances (Projection::surface_distance): under a body's bottom the
+// fraction over the open part is the one to trust. A cell is water where its distance is >= 0.
 //
 // Volume. A divergence-free grid velocity does not keep the points' density: they cluster or
 // spread (a solitary wave running up a wall left the water near it 5-8 % denser, and the
@@ -141,7 +149,12 @@ class Projection {
 
  private:
   void sort_strips(const Points& p);
-  double theta(double f_water, double f_air) const;
+  double surface_distance(long c) const;
+  double theta(long water, long air) const;
+  // the kernel's open part by height (kProfile slices, projection.cpp), and the cut distance
+  static constexpr int kProfile = 3 * CutSlices::kSubLayers;
+  void open_profile(int i, int k, double* W) const;
+  double cut_distance(std::size_t c) const;
   double volume_target(int i, int k, double dt) const;
   void volume_shift(double dt);
   double face_jump(const std::vector<double>& q, int a, int b) const;
@@ -150,10 +163,13 @@ class Projection {
   MacGrid g_;
   FaceField u_, w_;
   Solids solids_;
-  std::vector<double> cell_solid_;  // [-] solid fraction per cell
-  std::vector<double> open_k_;      // [-] open share of the volume kernel's reach per cell
-  std::vector<double> vol_;         // [-] the points' volume per cell area (kernel-weighted)
-  std::vector<double> frac_;        // [-] water fraction vol / open_k
+  std::vector<double> cell_solid_;   // [-] solid fraction per cell
+  CutSlices cut_;                    // the cut cells' solid fraction by slice
+  std::vector<std::uint8_t> plain_;  // no solid in the kernel's reach, inside the flume box
+  std::vector<double> surf_;         // [cells] the cut distance where not plain
+  std::vector<double> open_k_;       // [-] open share of the volume kernel's reach per cell
+  std::vector<double> vol_;          // [-] the points' volume per cell area (kernel-weighted)
+  std::vector<double> frac_;         // [-] water fraction vol / open_k
   std::vector<std::uint8_t> water_;
   std::vector<int> index_;            // cell -> unknown, or -1
   std::vector<double> pcell_;         // [Pa]

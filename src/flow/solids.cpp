@@ -51,19 +51,24 @@ double triangle_cover(double p0, double p1, double p2) {
   return lone_inside ? corner : 1 - corner;
 }
 
-// The solid fraction [-] of the cell with lower-left corner lo and side h: the four triangles
-// between its centre and its sides, phi linear on each (exact for a straight boundary, as the
-// faces' open fractions are); one sample where the cell is certainly on one side.
-double cell_cover(const dem::RigidBody& b, const Vec2& lo, double h) {
-  const Vec2 c = lo + Vec2(0.5 * h, 0.5 * h);
-  const double pc = phi(b, c);
-  if (pc > 0.71 * h) return 0;
-  if (pc < -0.71 * h) return 1;
-  const double q[4] = {phi(b, lo), phi(b, lo + Vec2(h, 0)), phi(b, lo + Vec2(h, h)),
-                       phi(b, lo + Vec2(0, h))};
+// The solid fraction [-] of the rectangle with lower-left corner lo and sides wx, wz: the four
+// triangles between its centre and its sides (a quarter of its area each), phi linear on each
+// (exact for a straight boundary, as the faces' open fractions are); one sample where the
+// rectangle is certainly on one side.
+double rect_cover(const dem::RigidBody& b, const Vec2& lo, double wx, double wz) {
+  const Vec2 c = lo + Vec2(0.5 * wx, 0.5 * wz);
+  const double pc = phi(b, c), reach = 0.71 * std::max(wx, wz);
+  if (pc > reach) return 0;
+  if (pc < -reach) return 1;
+  const double q[4] = {phi(b, lo), phi(b, lo + Vec2(wx, 0)), phi(b, lo + Vec2(wx, wz)),
+                       phi(b, lo + Vec2(0, wz))};
   double cover = 0;
   for (int s = 0; s < 4; ++s) cover += 0.25 * triangle_cover(pc, q[s], q[(s + 1) % 4]);
   return cover;
+}
+
+double cell_cover(const dem::RigidBody& b, const Vec2& lo, double h) {
+  return rect_cover(b, lo, h, h);
 }
 
 }  // namespace
@@ -78,6 +83,8 @@ void Solids::Layer::resize(const MacGrid& g) {
   u_best.assign(std::size_t(g.ufaces()), 0);
   w_best.assign(std::size_t(g.wfaces()), 0);
   cell.assign(std::size_t(g.cells()), 0);
+  cut.at.assign(std::size_t(g.cells()), -1);
+  cut.slices.clear();
 }
 
 void Solids::rasterise(const MacGrid& g, const dem::RigidBody& b, int index, Layer& out) {
@@ -117,10 +124,26 @@ void Solids::rasterise(const MacGrid& g, const dem::RigidBody& b, int index, Lay
         out.cell[std::size_t(g.cell(i, k))] += cell_cover(b, Vec2(x, z), h);
     }
   }
+  // the cells this body cuts, slice by slice (in order: a cut cell's slices are appended once)
+  constexpr int ns = CutSlices::kSubLayers;
+  const double hs = h / ns;
+  for (int k = k0; k < std::min(k1 + 1, g.nz); ++k)
+    for (int i = i0; i < std::min(i1 + 1, g.nx); ++i) {
+      const Vec2 lo(g.x0 + i * h, g.z0 + k * h);
+      const double cover = cell_cover(b, lo, h);
+      if (cover <= 1e-12 || cover >= 1 - 1e-12) continue;
+      int& at = out.cut.at[std::size_t(g.cell(i, k))];
+      if (at < 0) {
+        at = int(out.cut.slices.size() / ns);
+        out.cut.slices.resize(out.cut.slices.size() + ns, 0.0);
+      }
+      for (int j = 0; j < ns; ++j)
+        out.cut.slices[std::size_t(at * ns + j)] += rect_cover(b, lo + Vec2(0, j * hs), h, hs);
+    }
 }
 
 void Solids::update(const MacGrid& g, std::span<const dem::RigidBody> bodies, FaceField& u,
-                    FaceField& w, std::vector<double>& cell_solid) {
+                    FaceField& w, std::vector<double>& cell_solid, CutSlices& cut) {
   if (!fixed_done_ || nbodies_ != int(bodies.size())) {
     fixed_.resize(g);
     for (std::size_t b = 0; b < bodies.size(); ++b)
@@ -150,6 +173,15 @@ void Solids::update(const MacGrid& g, std::span<const dem::RigidBody> bodies, Fa
   finish(w, work_.w_blocked, work_.w_sv, work_.w_body, work_.w_best);
   cell_solid.resize(work_.cell.size());
   for (std::size_t c = 0; c < cell_solid.size(); ++c) cell_solid[c] = std::min(1.0, work_.cell[c]);
+  // bodies that overlap a cell add their slices' covers; a cell that one body fills (its total
+  // at least 1) is solid in every slice, whichever body cut it
+  cut = work_.cut;
+  for (std::size_t c = 0; c < cell_solid.size(); ++c) {
+    if (cut.at[c] < 0) continue;
+    double* sl = &cut.slices[std::size_t(cut.at[c]) * CutSlices::kSubLayers];
+    for (int j = 0; j < CutSlices::kSubLayers; ++j)
+      sl[j] = cell_solid[c] >= 1 ? 1.0 : std::min(1.0, sl[j]);
+  }
   // the flume box: its walls are closed faces
   for (int k = 0; k < g.nz; ++k) {
     u.open[std::size_t(g.uface(0, k))] = 0;

@@ -11,6 +11,10 @@
 // covered-fraction-weighted mean rigid velocity at the face centre, and the face is attributed
 // to the body covering most of it (for the force on that body). Fixed bodies are rasterised once;
 // moving ones (the paddle) every step, over their bounding box only.
+//
+// A cell the boundary cuts also carries its solid fraction in kSubLayers horizontal slices
+// (the same exact measure on each), so the free surface can tell a bed below the water from a
+// wall beside it (projection.hpp).
 #pragma once
 
 #include <span>
@@ -21,12 +25,21 @@
 
 namespace flume::flow {
 
+// The cut cells' solid fraction by horizontal slice: slice j of a cut cell c (j = 0 at its
+// bottom) is slices[kSubLayers * at[c] + j]; at[c] < 0 for a cell all open or all solid.
+struct CutSlices {
+  static constexpr int kSubLayers = 8;
+  std::vector<int> at;
+  std::vector<double> slices;  // [-]
+};
+
 class Solids {
  public:
-  // Fills u, w (open, solid_v, body, blocked) and cell_solid [-] (the solid fraction of each
-  // cell, exact for a straight boundary) for the bodies' current poses.
+  // Fills u, w (open, solid_v, body, blocked), cell_solid [-] (the solid fraction of each
+  // cell, exact for a straight boundary) and cut (the cut cells' slices) for the bodies'
+  // current poses.
   void update(const MacGrid& g, std::span<const dem::RigidBody> bodies, FaceField& u, FaceField& w,
-              std::vector<double>& cell_solid);
+              std::vector<double>& cell_solid, CutSlices& cut);
 
  private:
   struct Layer {
@@ -35,6 +48,7 @@ class Solids {
     std::vector<int> u_body, w_body;
     std::vector<double> u_best, w_best;
     std::vector<double> cell;
+    CutSlices cut;  // summed covered fraction per slice
     void resize(const MacGrid& g);
   };
   static void rasterise(const MacGrid& g, const dem::RigidBody& b, int index, Layer& out);

@@ -127,11 +127,14 @@ TEST_CASE("breaking{}: a slope the scene does not have, or an empty range, is a 
 }
 
 TEST_CASE("a study's rows hold each variant's breaking point") {
+  // at dx 0.02 m: at 0.04 m (5 cells in the depth, the breaking depth a cell) the H/d = 0.3
+  // wave's crest water no longer catches up with the crest once the water's surface on the
+  // beach reads level to the shoreline
   TempDir tmp;
   write_file(tmp / "heights.lua", "study {\n  scene = \"" +
                                       (source_dir() / "scenes" / "beach.lua").string() +
                                       "\",\n  vary = { eps = {0.3, 0.5} },\n"
-                                      "  set = { scheme = \"projection\", dx = 0.04 },\n}\n");
+                                      "  set = { scheme = \"projection\", dx = 0.02 },\n}\n");
   const Run r =
       run_flume({"study", "heights.lua", "--out", "s", "-j", "1", "--threads", "1"}, tmp.path());
   CAPTURE(describe(r));

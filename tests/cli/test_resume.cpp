@@ -293,13 +293,14 @@ TEST_CASE(
 }
 
 TEST_CASE("a breaking sensor's crest track and onset survive a kill and resume") {
-  // scenes/beach.lua coarse: the crest's celerity is a fit over the rows of the last 0.2 s, so
-  // the resumed run must carry those rows to report the same series and the same onset
+  // scenes/beach.lua coarse (dx 0.02 m, the coarsest at which it breaks): the crest's celerity is a
+  // fit over the rows of the last 0.2 s, so the resumed run must carry those rows to report the
+  // same series and the same onset
   TempDir tmp;
   const std::string scene = (source_dir() / "scenes" / "beach.lua").string();
   auto args = [&](const std::string& out) {
     return std::vector<std::string>{
-        "run",       scene, "--set", "scheme=projection",  "--set", "dx=0.04", "--out", out,
+        "run",       scene, "--set", "scheme=projection",  "--set", "dx=0.02", "--out", out,
         "--threads", "1",   "-q",    "--checkpoint-steps", "20"};
   };
   const Run ref = run_flume(args("ref"), tmp.path(), passive());

@@ -120,3 +120,47 @@ TEST_CASE("run-up on a sloping face is the shoreline: the bed at the water's edg
   CHECK(std::abs(R - 0.3) < 0.5 * m.spacing);
   CHECK(R < z_top - m.spacing);
 }
+
+TEST_CASE("projection: still water on a gentle slope stays where it is, shoreline and all") {
+  // 0.2 m of still water on a 1:15 slope from x = 1 m (the shoreline at x = 4 m) at dx 0.02 m:
+  // the water within half a cell of the bed near the shore lies in cells the slope cuts, and its
+  // free surface must still read as level. Read against the open part of the cell alone, it
+  // read low there (the surface row's cells under 1/2 full), the water ran up the slope at up to
+  // 0.19 m/s and the shoreline stood 6 mm (0.3 cells) high after 0.5 s.
+  const SceneDesc d = scene::load_scene_string(
+      "flume  { length = 5.6, height = 0.5, dx = 0.02 }\n"
+      "water  { depth = 0.2 }\n"
+      "slope  { x0 = 1.0, gradient = 1 / 15, x1 = 5.5, name = \"beach\" }\n"
+      "wall   { x = 5.6, bottom = 0.3 }\n"
+      "runup  { body = \"beach\" }\n"
+      "solver { scheme = \"projection\" }\n"
+      "output { until_t = 2, every = 0.1 }\n",
+      "still_beach.lua");
+  const Model m = compile(d);
+  State<double> s = make_state<double>(m);
+  Solver<double> solver(m, s);
+  solver.prime();
+  const int beach = m.body_index("beach");
+  solver.step();
+  const double R0 = s.loads[std::size_t(beach)].top;
+  double drift = 0, late_rms = 0;
+  int late = 0;
+  while (s.t < d.output.until_t - 1e-9) {
+    solver.step();
+    drift = std::max(drift, std::abs(s.loads[std::size_t(beach)].top - R0));
+    if (s.t < 1) continue;
+    const auto& p = s.mpm.points();
+    double v2 = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      v2 += double(p.v[0][i]) * p.v[0][i] + double(p.v[1][i]) * p.v[1][i];
+    late_rms += v2 / double(p.size());
+    ++late;
+  }
+  late_rms = std::sqrt(late_rms / late);
+  MESSAGE("still water on a 1:15 slope: shoreline " << R0 << " m, moved up to " << drift * 1e3
+                                                    << " mm in 2 s; rms point speed over 1-2 s "
+                                                    << late_rms << " m/s");
+  CHECK(std::abs(R0 - m.still_level) < 0.25 * m.dx);
+  CHECK(drift < 0.1 * m.dx);
+  CHECK(late_rms < 0.005);
+}

@@ -198,7 +198,8 @@ TEST_CASE("projection: the run-up on a wall does not depend on where the grid cu
 TEST_CASE("projection: a cell cut by a straight face has its solid area exactly") {
   // a 1:3 slope (its dilated face z = x / 3 + r sqrt(10) / 3) and a wall whose dilated face
   // stands at x = 0.573 m, on a 0.1 m grid: every cell the face cuts, away from the polygons'
-  // corners, against its area below (or beyond) the line, integrated here by 20,000 strips
+  // corners, against its area below (or beyond) the line, integrated here by 20,000 strips;
+  // and so each of its horizontal slices
   const double h = 0.1, r = 0.002;
   flow::MacGrid g;
   g.nx = 10, g.nz = 10, g.h = h;
@@ -212,30 +213,45 @@ TEST_CASE("projection: a cell cut by a straight face has its solid area exactly"
     u.resize(g.ufaces());
     w.resize(g.wfaces());
     std::vector<double> cell;
+    flow::CutSlices slices;
     flow::Solids solids;
-    solids.update(g, bodies, u, w, cell);
+    solids.update(g, bodies, u, w, cell, slices);
     const double lift = r * std::sqrt(10.0) / 3;
-    double worst = 0;
+    constexpr int ns = flow::CutSlices::kSubLayers;
+    // the solid part of the rectangle [x0, x0 + h] x [z0, z0 + hz], over its area
+    auto exact = [&](double x0, double z0, double hz) {
+      double e = 0;
+      const int n = 20000;
+      for (int q = 0; q < n; ++q) {
+        const double x = x0 + (q + 0.5) * h / n;
+        if (which == 0)
+          e += std::clamp(x / 3 + lift - z0, 0.0, hz) / (hz * n);
+        else
+          e += x >= 0.575 - r ? 1.0 / n : 0.0;
+      }
+      return e;
+    };
+    double worst = 0, worst_slice = 0;
     int cut = 0;
     for (int k = 0; k < g.nz; ++k)
       for (int i = 0; i < g.nx; ++i) {
         const double x0 = i * h, z0 = k * h;
-        double exact = 0;
-        const int n = 20000;
-        for (int q = 0; q < n; ++q) {
-          const double x = x0 + (q + 0.5) * h / n;
-          if (which == 0)
-            exact += std::clamp(x / 3 + lift - z0, 0.0, h) / (h * n);
-          else
-            exact += x >= 0.575 - r ? 1.0 / n : 0.0;
-        }
-        if (exact < 1e-9 || exact > 1 - 1e-9) continue;
+        const double e = exact(x0, z0, h);
+        const std::size_t c = std::size_t(g.cell(i, k));
+        if (e < 1e-9 || e > 1 - 1e-9) continue;
         ++cut;
-        worst = std::max(worst, std::abs(cell[std::size_t(g.cell(i, k))] - exact));
+        worst = std::max(worst, std::abs(cell[c] - e));
+        REQUIRE(slices.at[c] >= 0);
+        for (int j = 0; j < ns; ++j)
+          worst_slice =
+              std::max(worst_slice, std::abs(slices.slices[std::size_t(slices.at[c] * ns + j)] -
+                                             exact(x0, z0 + j * h / ns, h / ns)));
       }
     MESSAGE(std::string(which == 0 ? "slope" : "wall")
-            << ": " << cut << " cut cells, worst solid fraction " << worst << " off");
+            << ": " << cut << " cut cells, worst solid fraction " << worst << " off, worst slice "
+            << worst_slice << " off");
     CHECK(cut >= 10);
     CHECK(worst < 1e-3);
+    CHECK(worst_slice < 1e-3);
   }
 }
