@@ -28,12 +28,14 @@ struct MacGrid {
 
 // Per face of one component (u or w).
 struct FaceField {
-  std::vector<double> vel;          // [m/s] velocity component
-  std::vector<double> mass;         // [kg/m] transferred point mass (2D: per metre of width)
-  std::vector<double> open;         // [-] fraction of the face open to water (1 - solid fraction)
-  std::vector<double> solid_v;      // [m/s] the covering solids' velocity component
-  std::vector<int> body;            // index of the body covering most of the face, or -1
-  std::vector<double> blocked;      // [-] the covered fraction that body accounts for
+  std::vector<double> vel;      // [m/s] velocity component
+  std::vector<double> mass;     // [kg/m] transferred point mass (2D: per metre of width)
+  std::vector<double> open;     // [-] fraction of the face open to water (1 - solid fraction)
+  std::vector<double> solid_v;  // [m/s] the covering solids' velocity component
+  std::vector<int> body;        // index of the body covering most of the face, or -1
+  std::vector<double> blocked;  // [-] the covered fraction that body accounts for
+  // [-] |n_face . n_body|: how nearly the face faces that body's surface (1 where none covers it)
+  std::vector<double> facing;
   std::vector<std::uint8_t> valid;  // velocity known (projected, solid, or carried by points)
   std::vector<double> shift;        // [m/s] the volume correction's velocity (moves points only)
   std::vector<double> prev;  // [m/s] the transferred velocity before forces (FLIP's increment)
@@ -46,6 +48,7 @@ struct FaceField {
     solid_v.assign(std::size_t(n), 0);
     body.assign(std::size_t(n), -1);
     blocked.assign(std::size_t(n), 0);
+    facing.assign(std::size_t(n), 1);
     valid.assign(std::size_t(n), 0);
   }
 };

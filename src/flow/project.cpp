@@ -259,10 +259,17 @@ void Projection<T>::volume_shift(double dt) {
 // Velocities into the faces next to the water that the projection did not set (air, and inside
 // solids): layer by layer, each unknown face takes the mean of its known neighbours (same
 // component), so the points near the surface interpolate a smooth field; 4 layers cover a
-// point's stencil (1.5 cells) and a step's motion (under one cell).
+// point's stencil (1.5 cells) and a step's motion (under one cell). A closed face beside the
+// water that is nearly tangential to its solid (its normal over 45 degrees from the solid's:
+// the risers of a gentle slope's staircase) is extrapolated too: its solid velocity, 0 on a
+// fixed bed, is the bed's tangential velocity, and read by the points it made the bed no-slip
+// over a cell; a face that faces its solid keeps the solid's normal velocity (no penetration).
 template <class T>
 void Projection<T>::extrapolate() {
+  constexpr double kFacing = 0.7071;  // [-] cos 45 degrees
   auto run = [&](FaceField& F, int nx, int nz, auto index) {
+    for (std::size_t f = 0; f < F.valid.size(); ++f)
+      if (F.valid[f] == 1 && F.open[f] <= 0 && F.facing[f] < kFacing) F.valid[f] = 0;
     std::vector<std::uint8_t> known;
     for (int layer = 0; layer < 4; ++layer) {
       known = F.valid;

@@ -82,6 +82,8 @@ void Solids::Layer::resize(const MacGrid& g) {
   w_body.assign(std::size_t(g.wfaces()), -1);
   u_best.assign(std::size_t(g.ufaces()), 0);
   w_best.assign(std::size_t(g.wfaces()), 0);
+  u_facing.assign(std::size_t(g.ufaces()), 1);
+  w_facing.assign(std::size_t(g.wfaces()), 1);
   cell.assign(std::size_t(g.cells()), 0);
   cut.at.assign(std::size_t(g.cells()), -1);
   cut.slices.clear();
@@ -99,12 +101,19 @@ void Solids::rasterise(const MacGrid& g, const dem::RigidBody& b, int index, Lay
   const int k0 = std::max(0, int(std::floor((bz0 - r - g.z0) / h)) - 1);
   const int k1 = std::min(g.nz, int(std::ceil((bz1 + r - g.z0) / h)) + 1);
   if (i0 > i1 || k0 > k1) return;
+  // the face's share of the body (cover), its velocity component v and how nearly the face
+  // faces the body's surface there, |n_face . n| (n the body's normal at the face's centre c)
   auto add = [&](std::vector<double>& blocked, std::vector<double>& sv, std::vector<int>& who,
-                 std::vector<double>& best, int f, double cover, double v) {
+                 std::vector<double>& best, std::vector<double>& facing, int f, double cover,
+                 double v, const Vec2& c, int axis) {
     if (cover <= 0) return;
     blocked[std::size_t(f)] += cover;
     sv[std::size_t(f)] += cover * v;
-    if (cover > best[std::size_t(f)]) best[std::size_t(f)] = cover, who[std::size_t(f)] = index;
+    if (cover > best[std::size_t(f)]) {
+      best[std::size_t(f)] = cover, who[std::size_t(f)] = index;
+      const Vec2 n = b.posed().query(c).normal;
+      facing[std::size_t(f)] = std::abs(axis == 0 ? n.x() : n.y());
+    }
   };
 #pragma omp parallel for schedule(static)
   for (int k = k0; k <= k1; ++k) {
@@ -112,13 +121,15 @@ void Solids::rasterise(const MacGrid& g, const dem::RigidBody& b, int index, Lay
       const double x = g.x0 + i * h, z = g.z0 + k * h;
       if (k < g.nz) {  // x-face (i, k): from (x, z) to (x, z + h)
         const double cover = 1 - segment_open(b, Vec2(x, z), Vec2(x, z + h), h);
-        const double v = b.velocity_at(Vec2(x, z + 0.5 * h)).x();
-        add(out.u_blocked, out.u_sv, out.u_body, out.u_best, g.uface(i, k), cover, v);
+        const Vec2 c(x, z + 0.5 * h);
+        add(out.u_blocked, out.u_sv, out.u_body, out.u_best, out.u_facing, g.uface(i, k), cover,
+            b.velocity_at(c).x(), c, 0);
       }
       if (i < g.nx) {  // z-face (i, k): from (x, z) to (x + h, z)
         const double cover = 1 - segment_open(b, Vec2(x, z), Vec2(x + h, z), h);
-        const double v = b.velocity_at(Vec2(x + 0.5 * h, z)).y();
-        add(out.w_blocked, out.w_sv, out.w_body, out.w_best, g.wface(i, k), cover, v);
+        const Vec2 c(x + 0.5 * h, z);
+        add(out.w_blocked, out.w_sv, out.w_body, out.w_best, out.w_facing, g.wface(i, k), cover,
+            b.velocity_at(c).y(), c, 1);
       }
       if (i < g.nx && k < g.nz)  // cell (i, k)
         out.cell[std::size_t(g.cell(i, k))] += cell_cover(b, Vec2(x, z), h);
@@ -159,7 +170,8 @@ void Solids::update(const MacGrid& g, std::span<const dem::RigidBody> bodies, Fa
   for (std::size_t b = 0; b < bodies.size(); ++b)
     if (bodies[b].motion() != dem::Motion::fixed) rasterise(g, bodies[b], int(b), work_);
   auto finish = [](FaceField& f, const std::vector<double>& blocked, const std::vector<double>& sv,
-                   const std::vector<int>& who, const std::vector<double>& best) {
+                   const std::vector<int>& who, const std::vector<double>& best,
+                   const std::vector<double>& facing) {
     for (std::size_t i = 0; i < blocked.size(); ++i) {
       const double c = std::min(1.0, blocked[i]);
       // tiny openings carry no flux (Ng, Min & Gibou 2009 treat them the same way)
@@ -167,10 +179,11 @@ void Solids::update(const MacGrid& g, std::span<const dem::RigidBody> bodies, Fa
       f.solid_v[i] = blocked[i] > 0 ? sv[i] / blocked[i] : 0.0;
       f.body[i] = who[i];
       f.blocked[i] = std::min(1.0, best[i]);
+      f.facing[i] = facing[i];
     }
   };
-  finish(u, work_.u_blocked, work_.u_sv, work_.u_body, work_.u_best);
-  finish(w, work_.w_blocked, work_.w_sv, work_.w_body, work_.w_best);
+  finish(u, work_.u_blocked, work_.u_sv, work_.u_body, work_.u_best, work_.u_facing);
+  finish(w, work_.w_blocked, work_.w_sv, work_.w_body, work_.w_best, work_.w_facing);
   cell_solid.resize(work_.cell.size());
   for (std::size_t c = 0; c < cell_solid.size(); ++c) cell_solid[c] = std::min(1.0, work_.cell[c]);
   // bodies that overlap a cell add their slices' covers; a cell that one body fills (its total
@@ -182,15 +195,18 @@ void Solids::update(const MacGrid& g, std::span<const dem::RigidBody> bodies, Fa
     for (int j = 0; j < CutSlices::kSubLayers; ++j)
       sl[j] = cell_solid[c] >= 1 ? 1.0 : std::min(1.0, sl[j]);
   }
-  // the flume box: its walls are closed faces
-  for (int k = 0; k < g.nz; ++k) {
-    u.open[std::size_t(g.uface(0, k))] = 0;
-    u.open[std::size_t(g.uface(g.nx, k))] = 0;
-  }
-  for (int i = 0; i < g.nx; ++i) {
-    w.open[std::size_t(g.wface(i, 0))] = 0;
-    w.open[std::size_t(g.wface(i, g.nz))] = 0;
-  }
+  // the flume box: its walls are closed faces, each facing the box's own wall (whatever body
+  // also covers it: a wall's foot below the bed)
+  for (int k = 0; k < g.nz; ++k)
+    for (const int i : {0, g.nx}) {
+      u.open[std::size_t(g.uface(i, k))] = 0;
+      u.facing[std::size_t(g.uface(i, k))] = 1;
+    }
+  for (int i = 0; i < g.nx; ++i)
+    for (const int k : {0, g.nz}) {
+      w.open[std::size_t(g.wface(i, k))] = 0;
+      w.facing[std::size_t(g.wface(i, k))] = 1;
+    }
 }
 
 }  // namespace flume::flow

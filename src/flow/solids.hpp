@@ -47,6 +47,7 @@ class Solids {
     std::vector<double> u_sv, w_sv;            // covered-fraction-weighted solid velocity
     std::vector<int> u_body, w_body;
     std::vector<double> u_best, w_best;
+    std::vector<double> u_facing, w_facing;  // of the body covering most of the face
     std::vector<double> cell;
     CutSlices cut;  // summed covered fraction per slice
     void resize(const MacGrid& g);

@@ -164,3 +164,36 @@ TEST_CASE("projection: still water on a gentle slope stays where it is, shorelin
   CHECK(drift < 0.1 * m.dx);
   CHECK(late_rms < 0.005);
 }
+
+TEST_CASE("projection: a film on a frictionless slope slides down it at g sin(beta)") {
+  // a film 0.04 m (2 cells) thick on a 1:5 slope, released at rest with no bed friction: free
+  // slip, so its mean speed down the slope is g sin(beta) t, 0.577 m/s at 0.3 s. The slope's
+  // staircase of closed cell faces once carried the bed's zero velocity to the points beside it
+  // (a no-slip bed over a cell): 0.470 m/s (81 %); they now take the water's extrapolated
+  // velocity (0.557, 97 %)
+  const SceneDesc d = scene::load_scene_string(
+      "flume  { length = 2.0, height = 0.6, dx = 0.02 }\n"
+      "slope  { x0 = 0.0, gradient = 0.2, name = \"bank\" }\n"
+      "water  { polygon = {{1.2, 0.24}, {1.6, 0.32}, {1.6, 0.32 + 0.04 * math.sqrt(1.04)}, "
+      "{1.2, 0.24 + 0.04 * math.sqrt(1.04)}} }\n"
+      "solver { scheme = \"projection\" }\n"
+      "output { until_t = 0.3, every = 0.05 }\n",
+      "slide.lua");
+  const Model m = compile(d);
+  State<double> s = make_state<double>(m);
+  Solver<double> solver(m, s);
+  solver.prime();
+  solver.set_stop(0.3);
+  while (s.t < 0.3 - 1e-12) solver.step();
+  const double sb = 0.2 / std::sqrt(1.04), cb = 1 / std::sqrt(1.04);
+  const auto& p = s.mpm.points();
+  double down = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    down -= double(p.v[0][i]) * cb + double(p.v[1][i]) * sb;
+  down /= double(p.size());
+  const double expected = kGravity * sb * s.t;
+  MESSAGE("film on a frictionless 1:5 slope at t = " << s.t << " s: mean speed down it " << down
+                                                     << " m/s, g sin(beta) t = " << expected);
+  CHECK(down > 0.93 * expected);
+  CHECK(down < 1.02 * expected);
+}

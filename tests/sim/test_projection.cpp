@@ -199,7 +199,7 @@ TEST_CASE("projection: a cell cut by a straight face has its solid area exactly"
   // a 1:3 slope (its dilated face z = x / 3 + r sqrt(10) / 3) and a wall whose dilated face
   // stands at x = 0.573 m, on a 0.1 m grid: every cell the face cuts, away from the polygons'
   // corners, against its area below (or beyond) the line, integrated here by 20,000 strips;
-  // and so each of its horizontal slices
+  // and so each of its horizontal slices, and each covered face's facing
   const double h = 0.1, r = 0.002;
   flow::MacGrid g;
   g.nx = 10, g.nz = 10, g.h = h;
@@ -247,9 +247,33 @@ TEST_CASE("projection: a cell cut by a straight face has its solid area exactly"
               std::max(worst_slice, std::abs(slices.slices[std::size_t(slices.at[c] * ns + j)] -
                                              exact(x0, z0 + j * h / ns, h / ns)));
       }
+    // each covered face: how nearly it faces the body, |n_face . n| (the slope's normal is
+    // (-1, 3) / sqrt(10), the wall's (-1, 0))
+    const double fu = which == 0 ? 1 / std::sqrt(10.0) : 1.0;
+    const double fw = which == 0 ? 3 / std::sqrt(10.0) : 0.0;
+    double worst_facing = 0;
+    int covered = 0;
+    // (the flume box's own faces face its walls, whatever body covers them)
+    for (int k = 0; k < g.nz; ++k)
+      for (int i = 1; i < g.nx; ++i) {
+        const std::size_t f = std::size_t(g.uface(i, k));
+        if (u.body[f] < 0) continue;
+        worst_facing = std::max(worst_facing, std::abs(u.facing[f] - fu));
+        ++covered;
+      }
+    for (int k = 1; k < g.nz; ++k)
+      for (int i = 0; i < g.nx; ++i) {
+        const std::size_t f = std::size_t(g.wface(i, k));
+        if (w.body[f] < 0) continue;
+        worst_facing = std::max(worst_facing, std::abs(w.facing[f] - fw));
+        ++covered;
+      }
     MESSAGE(std::string(which == 0 ? "slope" : "wall")
             << ": " << cut << " cut cells, worst solid fraction " << worst << " off, worst slice "
-            << worst_slice << " off");
+            << worst_slice << " off; " << covered << " covered faces, worst facing " << worst_facing
+            << " off");
+    CHECK(covered > 20);
+    CHECK(worst_facing < 1e-9);
     CHECK(cut >= 10);
     CHECK(worst < 1e-3);
     CHECK(worst_slice < 1e-3);
