@@ -6,4 +6,6 @@ set ylabel "F / (rho g d^2)"
 set grid lc rgb '#dddddd'
 set key top left box opaque
 set key top right
-plot 'slope_forces_projection.dat' index 0 using 1:2 with lines lw 2 title "s = 1/15"
+plot 'slope_forces_projection.dat' index 0 using 1:2 with lines lw 2 title "s = 1/10", \
+     'slope_forces_projection.dat' index 1 using 1:2 with lines lw 2 title "s = 1/12", \
+     'slope_forces_projection.dat' index 2 using 1:2 with lines lw 2 title "s = 1/15"

@@ -1,0 +1,11 @@
+set terminal pngcairo size 960,600 noenhanced font 'DejaVu Sans,11'
+set output 'convergence_beach.png'
+set title "Speed against error: R/d at H/d = 0.3, beach"
+set xlabel "wall time [s]"
+set ylabel "|error| [%]"
+set grid lc rgb '#dddddd'
+set key top left box opaque
+set logscale xy
+set key top right
+plot 'convergence_beach.dat' index 0 using 1:2 with linespoints lw 2 pt 7 title "projection, 4 ppc", \
+     'convergence_beach.dat' index 1 using 1:2 with lines dt 2 lw 1.5 lc rgb 'black' title "Pareto front"
