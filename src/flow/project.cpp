@@ -48,7 +48,8 @@ void Projection<T>::project(double dt) {
       const double open =
           u_.open[std::size_t(g_.uface(i, k))] + u_.open[std::size_t(g_.uface(i + 1, k))] +
           w_.open[std::size_t(g_.wface(i, k))] + w_.open[std::size_t(g_.wface(i, k + 1))];
-      water_[c] = surface_distance(long(c)) >= 0 && open > 0;
+      // surface_distance(c) >= 0, without its bisection where the fraction settles it
+      water_[c] = (frac_[c] >= 0.5 || (!plain_[c] && surf_[c] >= 0)) && open > 0;
       index_[c] = water_[c] ? n++ : -1;
     }
   stats_.water_cells = n;
