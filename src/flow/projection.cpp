@@ -260,7 +260,8 @@ void Projection<T>::transfer_to_grid(const Points& p) {
 #pragma omp parallel for schedule(static)
   for (std::size_t c = 0; c < vol_.size(); ++c) {
     frac_[c] = open_k_[c] > 1e-3 ? vol_[c] / open_k_[c] : 0.0;
-    surf_[c] = plain_[c] ? 0.0 : cut_distance(c);
+    // a full kernel's distance is 1.5 whatever the solid (surface_distance takes the larger)
+    surf_[c] = plain_[c] ? 0.0 : frac_[c] >= 1 ? 1.5 : cut_distance(c);
   }
   if (cfg_.flip > 0) u_.prev = u_.vel, w_.prev = w_.vel;
 }

@@ -131,17 +131,17 @@ void Solids::rasterise(const MacGrid& g, const dem::RigidBody& b, int index, Lay
         add(out.w_blocked, out.w_sv, out.w_body, out.w_best, out.w_facing, g.wface(i, k), cover,
             b.velocity_at(c).y(), c, 1);
       }
-      if (i < g.nx && k < g.nz)  // cell (i, k)
-        out.cell[std::size_t(g.cell(i, k))] += cell_cover(b, Vec2(x, z), h);
     }
   }
-  // the cells this body cuts, slice by slice (in order: a cut cell's slices are appended once)
+  // the cells: their solid fraction, and those this body cuts slice by slice (in order, so a
+  // cut cell's slices are appended once)
   constexpr int ns = CutSlices::kSubLayers;
   const double hs = h / ns;
   for (int k = k0; k < std::min(k1 + 1, g.nz); ++k)
     for (int i = i0; i < std::min(i1 + 1, g.nx); ++i) {
       const Vec2 lo(g.x0 + i * h, g.z0 + k * h);
       const double cover = cell_cover(b, lo, h);
+      out.cell[std::size_t(g.cell(i, k))] += cover;
       if (cover <= 1e-12 || cover >= 1 - 1e-12) continue;
       int& at = out.cut.at[std::size_t(g.cell(i, k))];
       if (at < 0) {

@@ -171,12 +171,13 @@ TEST_CASE("flume validate beach --quick: run-up against Synolakis' runs, the dat
   // a higher wave runs higher up the beach, among the waves two cells high or more (--quick is
   // dx 0.02 m: the H/d 0.1 wave is one cell high, and its film, as thin as the points, runs up
   // R/d 0.45, 54 % past the laboratory's fit)
+  const double d = 0.2, dx = 0.02;  // [m] beach.lua's still depth, --quick's cell
   double last = 0;
   for (const json::Value& o : runs) {
     const double eps = o.at("eps").get<double>(), R = o.at("R_over_d").get<double>();
     CAPTURE(eps);
     CHECK(R > 0);
-    if (eps * 0.2 < 2 * 0.02 - 1e-9) continue;
+    if (eps * d < 2 * dx - 1e-9) continue;
     CHECK(R > last);
     last = R;
   }
