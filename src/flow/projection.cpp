@@ -349,8 +349,18 @@ double Projection<T>::volume_target(int i, int k, double dt) const {
 
 // APIC G2P (Jiang et al. 2015, Eqs. 8-10 with D^-1 = 4/h^2 for the quadratic B-spline): each
 // component from its own faces, v_p = sum w u_f, C_p = 4/h^2 sum w u_f (x_f - x_p); the point then
-// moves with v_p. A point that the step carried into a solid (a thin film, a fast paddle) is put
-// back a quarter spacing outside it and keeps no velocity into it.
+// moves with v_p. The affine part C_p is left at zero for a point in open water whose stencil
+// reaches a face extrapolated into the air (extrapolate()): those faces hold the mean of their
+// known neighbours, a velocity constant away from the surface, and the gradient C_p read from it,
+// carried back to the grid by the next P2G, took water out of a travelling wave's crest: a placed
+// H/d 0.5 wave lost 4.3 % of its height over 10 m at dx 0.02 m (9 ppc) and 1.4 % at 0.01 m;
+// 0.5 % and 0.3 % with C_p = 0 there. (A second solve that made the extrapolated field divergence
+// free over the air band brought the points' divergence there from 0.065 to 0.005-0.009 1/s rms,
+// and the loss only to 3.8 %; a gradient fitted to the projected faces alone, to 2.6 %.) Where a
+// solid cuts a face of the stencil C_p is kept: at a wall it carries the run-up's shear, and
+// without it the run-up of an H/d 0.3 wave (dx 0.01 m) moved by 11 % with where the wall's face
+// sits in its cell, against 1 % with it. A point that the step carried into a solid (a thin
+// film, a fast paddle) is put back a quarter spacing outside it and keeps no velocity into it.
 template <class T>
 void Projection<T>::transfer_to_points(Points& p, double dt,
                                        std::span<const dem::RigidBody> bodies) {
@@ -389,6 +399,8 @@ void Projection<T>::transfer_to_points(Points& p, double dt,
         const Stencil sz = stencil(comp == 0 ? zp - 0.5 : zp);
         const int ni = comp == 0 ? g_.nx + 1 : g_.nx, nk = comp == 0 ? g_.nz : g_.nz + 1;
         double sv = 0, sw = 0, cx = 0, cz = 0, ss = 0, sd = 0, sdw = 0;
+        double air = 0;      // the weight of the faces extrapolated into the air
+        bool solid = false;  // a face a solid cuts
         for (int b = 0; b < 3; ++b) {
           const int k = sz.base + b;
           if (k < 0 || k >= nk) continue;
@@ -399,6 +411,8 @@ void Projection<T>::transfer_to_points(Points& p, double dt,
             if (!F.valid[f]) continue;
             const double wt = sx.w[a] * sz.w[b], uf = F.vel[f];
             sw += wt;
+            if (F.valid[f] == 2) air += wt;
+            solid = solid || (F.open[f] < 1 && wt > 0);
             sv += wt * uf;
             ss += wt * F.shift[f];
             if (F.mass[f] > 0) sd += wt * (uf - F.prev[f]), sdw += wt;
@@ -408,8 +422,10 @@ void Projection<T>::transfer_to_points(Points& p, double dt,
         }
         if (sw > 0.999) {  // the whole stencil is known
           v[comp] = sv;
-          C[2 * comp] = dinv * cx;
-          C[2 * comp + 1] = dinv * cz;
+          if (air < 1e-3 || solid) {  // and none of it extrapolated into the open air
+            C[2 * comp] = dinv * cx;
+            C[2 * comp + 1] = dinv * cz;
+          }
         } else if (sw > 0) {  // edge of the known field: renormalised, no affine part
           v[comp] = sv / sw;
         } else {  // out of reach of the grid: free flight

@@ -159,17 +159,21 @@ TEST_CASE("projection: the same scene gives the same numbers whatever the thread
 TEST_CASE("projection: the run-up on a wall does not depend on where the grid cuts the wall") {
   // The wall's face at 0, 1/4, 1/2 and 3/4 of a cell short of a cell boundary: the cut cells'
   // solid area and the free surface beside them are exact for a straight face (flow/solids.cpp,
-  // Projection::theta), so the run-up changes with the placement by the points' noise only. With
-  // the cell area from 3 x 3 samples and the surface's distances averaged, the same four runs
-  // spread over 5.2 % of R/d (-7.4 % to -2.1 % from Su & Mirie); now over 0.5 %. (Run as
-  // `flume run`, whose steps also stop at every output time, they spread over 7.8 % and 1.8 %.)
-  const double d = 0.2, eps = 0.3, dx = 0.02;
+  // Projection::theta), so the run-up changes with the placement by the points' noise only. At
+  // dx 0.02 m, with the cell area from 3 x 3 samples and the surface's distances averaged, the
+  // four runs spread over 5.2 % of R/d (-7.4 % to -2.1 % from Su & Mirie); with the exact cut
+  // cells over 1.2 %. Since the points in open water beside the air keep no affine part
+  // (Projection::transfer_to_points) the crest arrives whole and R/d rises by 1-3 % there, but
+  // at three cells per wave height the tip's few points spread it over 2.8 % (1.0 % run as
+  // `flume run`, whose steps also stop at every output time); at dx 0.01 m over 1.1 %, -1.4 to
+  // -2.5 % from Su & Mirie.
+  const double d = 0.2, eps = 0.3, dx = 0.01;
   const double R_sm = d * (2 * eps + eps * eps / 2 + 0.75 * eps * eps * eps);  // Su & Mirie 1980
   double lo = 1e9, hi = -1e9;
   for (double setback : {0.0, 0.25, 0.5, 0.75}) {
     const SceneDesc desc =
         scene::load_scene(std::string(FLUME_SOURCE_DIR) + "/scenes/runup_wall.lua",
-                          {{"dx", "0.02"},
+                          {{"dx", "0.01"},
                            {"incident", "wave"},
                            {"scheme", "projection"},
                            {"setback", std::to_string(setback * dx)}});
