@@ -15,6 +15,9 @@ struct ValidateOptions {
   // the schemes each case runs, side by side (paper first where given: its results keep the
   // plain keys of validate.json, another scheme's carry its name)
   std::vector<std::string> schemes = {"paper", "projection"};
+  // the floating-point precisions of each ladder whose scene takes `precision` (a rung each;
+  // f64 keeps the plain scheme's name, f32 runs are "<scheme>/f32")
+  std::vector<std::string> precisions = {"f64"};
   std::filesystem::path scenes;  // scene folder (default: the source tree's scenes/)
   std::filesystem::path refs;    // reference data (default: tests/data/reference)
   std::filesystem::path out;     // run folder: runs/ below it (default out/validate)

@@ -169,6 +169,12 @@ struct ValidateCommand {
                     "schemes to run each case with, side by side (default paper,projection)")
         ->delimiter(',')
         ->check(CLI::IsMember({"paper", "apic", "projection"}));
+    cmd->add_option("--precisions", opt.precisions,
+                    "the precisions of the convergence ladders whose scene takes one (run-up, "
+                    "impact, dam break, flat flume), side by side (default f64; f64,f32 adds "
+                    "single-precision rungs)")
+        ->delimiter(',')
+        ->check(CLI::IsMember({"f64", "f32"}));
     cmd->add_flag("--fine", opt.fine,
                   "add the finest resolution (flat flume and run-up sweep at dx = 0.005: about "
                   "three hours; the beach's sweep at dx = 0.005 and its ladder to 0.0025: about "

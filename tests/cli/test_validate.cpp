@@ -39,6 +39,7 @@ TEST_CASE("flume validate with a bad case or option is bad input and writes noth
       {{"nope"}, "nope"},
       {{"flat", "--paddle", "gorin"}, "--paddle"},
       {{"flat", "--schemes", "paper,nope"}, "--schemes"},
+      {{"flat", "--precisions", "f64,f16"}, "--precisions"},
       {{"flat", "--threads", "0"}, "--threads"},
       {{"flat", "--scenes", "no_such_folder"}, "--scenes"},
   };
@@ -147,6 +148,33 @@ TEST_CASE("flume validate's convergence ladder: error against cost, the Pareto f
   REQUIRE(again.exit_code == 0);
   CHECK(contains(again.err, "an earlier run's"));
   CHECK(read_file(tmp / "rep/validate.json") == js);
+}
+
+TEST_CASE("flume validate --precisions f64,f32: a single-precision rung beside each double one") {
+  TempDir tmp;
+  const Run r = run_flume({"validate", "dam_break", "--quick", "--schemes", "projection",
+                           "--precisions", "f64,f32", "--threads", "2", "--out", "o"},
+                          tmp.path(), 600);
+  CAPTURE(describe(r));
+  REQUIRE(r.exit_code == 0);
+  CHECK(fs::is_directory(tmp / "o/runs/convergence_dam_break_projection"));
+  CHECK(fs::is_directory(tmp / "o/runs/convergence_dam_break_projection_f32"));
+  CHECK(contains(read_file(tmp / "o/validation.md"), "| projection/f32 | 0.04 | 4 |"));
+  const json::Value v = json::parse(read_file(tmp / "o/validate.json"), "o/validate.json");
+  const json::Value& runs = v.at("convergence_dam_break").at("runs");
+  REQUIRE(runs.size() == 8);  // f64 then f32, each dx 0.04 and 0.02, 4 and 9 points per cell
+  for (std::size_t i = 0; i < 4; ++i) {
+    const json::Value &d = runs[i], &f = runs[i + 4];
+    CHECK(d.at("precision") == "f64");
+    CHECK(d.at("scheme") == "projection");
+    CHECK(f.at("precision") == "f32");
+    CHECK(f.at("scheme") == "projection/f32");
+    CHECK(f.at("dx").get<double>() == d.at("dx").get<double>());
+    CHECK(f.at("ppc").get<int>() == d.at("ppc").get<int>());
+    // the front's mean deviation from Martin & Moyce [%]: single precision moves it by round-off
+    // (measured 0.01 points of a percent), far less than a halving of dx moves it (5 points)
+    CHECK(std::abs(f.at("value").get<double>() - d.at("value").get<double>()) < 0.5);
+  }
 }
 
 TEST_CASE("flume validate beach --quick: run-up against Synolakis' runs, the data fitted") {

@@ -12,7 +12,8 @@ namespace flume::app {
 namespace {
 
 struct Rung {
-  std::string scheme;
+  std::string scheme;     // the scheme, "<scheme>/f32" for a single-precision rung
+  std::string precision;  // f64 or f32
   double dx;
   int ppc;
   const Run* run;
@@ -59,27 +60,43 @@ std::vector<std::string> schemes_of(const Ladder& l, const ValidateOptions& o) {
   return out;
 }
 
+// One line of a ladder: a scheme at one precision, its label ("paper", "paper/f32").
+struct Line {
+  std::string scheme, precision, label;
+};
+std::vector<Line> lines_of(const Ladder& l, const ValidateOptions& o) {
+  const std::vector<std::string> f64 = {"f64"};
+  const std::vector<std::string>& precisions = l.precision ? o.precisions : f64;
+  std::vector<Line> out;
+  for (const std::string& s : schemes_of(l, o))
+    for (const std::string& p : precisions) out.push_back({s, p, p == "f64" ? s : s + "/" + p});
+  return out;
+}
+
 // The ladder's runs (one study a scheme, its variants every dx and ppc) and each one's value,
 // in order scheme, ppc, dx. The rungs point into `runs`.
 std::vector<Rung> run_ladder(Validation& v, const Ladder& l, std::vector<std::vector<Run>>& runs) {
   const std::vector<double> dxs = dxs_of(l, v.opt);
-  const std::vector<std::string> schemes = schemes_of(l, v.opt);
-  runs.reserve(schemes.size());  // the rungs point at them
+  const std::vector<Line> lines = lines_of(l, v.opt);
+  runs.reserve(lines.size());  // the rungs point at them
   std::vector<Rung> rungs;
-  for (const std::string& scheme : schemes) {
+  for (const Line& line : lines) {
     Settings fixed = l.fixed;
-    for (const auto& kv : scheme_settings(scheme)) fixed.push_back(kv);
+    for (const auto& kv : scheme_settings(line.scheme)) fixed.push_back(kv);
+    if (line.precision != "f64") fixed.push_back({"precision", line.precision});
     std::vector<Settings> given;
     for (int ppc : ppcs_of(l))
       for (double dx : dxs) {
         given.push_back({{"dx", num(dx)}, {"ppc", std::to_string(ppc)}});
       }
     const std::string folder = l.folder.empty() ? "convergence_" + l.name : l.folder;
-    runs.push_back(v.run_variants(l.scene, fixed, given, folder + "_" + scheme));
+    // f64 keeps the folder it had before the ladders had a precision: its runs are reused
+    const std::string suffix = line.precision == "f64" ? "" : "_" + line.precision;
+    runs.push_back(v.run_variants(l.scene, fixed, given, folder + "_" + line.scheme + suffix));
     std::size_t i = 0;
     for (int ppc : ppcs_of(l))
       for (double dx : dxs) {
-        Rung r{scheme, dx, ppc, &runs.back()[i++]};
+        Rung r{line.label, line.precision, dx, ppc, &runs.back()[i++]};
         if (r.run->ok) r.value = l.value(*r.run);
         rungs.push_back(r);
       }
@@ -130,6 +147,7 @@ std::string rung_table(const std::vector<Rung>& rungs, const Scores& sc, const L
                     run.ok ? num(run.summary.at("points").get<double>(), 6) : "-",
                     sc.on_front(i) ? "yes" : ""});
     js.push_back({{"scheme", r.scheme},
+                  {"precision", r.precision},
                   {"dx", r.dx},
                   {"ppc", r.ppc},
                   {"ok", run.ok},
@@ -161,7 +179,8 @@ std::string cheapest_text(const std::vector<Rung>& rungs, const Scores& sc, json
   return md + ".";
 }
 
-// The observed order of convergence per scheme and ppc (those with three resolutions):
+// The observed order of convergence per scheme (and precision) and ppc (those with three
+// resolutions):
 // "paper 4 ppc: order p, limit q; ...", or "" with none.
 std::string orders_text(const std::vector<Rung>& rungs, const std::vector<std::string>& schemes,
                         const Ladder& l, double ref) {
@@ -182,7 +201,7 @@ std::string orders_text(const std::vector<Rung>& rungs, const std::vector<std::s
   return orders;
 }
 
-// |error| against wall time, a line per scheme and ppc, and the Pareto front.
+// |error| against wall time, a line per scheme (and precision) and ppc, and the Pareto front.
 Figure speed_figure(const std::vector<Rung>& rungs, const Scores& sc,
                     const std::vector<std::string>& schemes, const Ladder& l) {
   Figure f{"Speed against error: " + l.quantity + ", " + l.name,
@@ -221,12 +240,14 @@ void Validation::convergence(const Ladder& l) {
   md += "\nSpeed against error: " + l.quantity + " of " + l.scene;
   for (const auto& [k, val] : l.fixed) md += " " + k + "=" + val;
   md += ", error against " + sc.ref_text + ", each run's wall time (one process a run, " +
-        (opt.threads > 0 ? std::to_string(opt.threads) + " threads" : std::string("all cores")) +
+        (opt.threads > 0 ? std::to_string(opt.threads) + (opt.threads == 1 ? " thread" : " threads")
+                         : std::string("all cores")) +
         "):\n\n";
   json::Value js, cheapest;
   md += rung_table(rungs, sc, l, js);
   md += cheapest_text(rungs, sc, cheapest);
-  const std::vector<std::string> schemes = schemes_of(l, opt);
+  std::vector<std::string> schemes;  // the lines' labels
+  for (const Line& line : lines_of(l, opt)) schemes.push_back(line.label);
   const std::string orders = orders_text(rungs, schemes, l, sc.ref);
   if (!orders.empty())
     md += " Observed order of convergence in dx and Richardson limit: " + orders + ".";

@@ -182,6 +182,7 @@ void case_dam_break(Validation& v) {
   Ladder l;
   l.name = "dam_break";
   l.scene = "dam_break.lua";
+  l.precision = true;
   l.fixed = {{"a", num(a)}};
   l.quantity = "mean |Z - Z_MM| / Z_MM [%]";
   l.reference = "Martin & Moyce (1952) Table 2 (the error is the deviation itself)";

@@ -309,6 +309,7 @@ void case_flat(Validation& v) {
   Ladder l;
   l.name = "flat";
   l.scene = "flat_flume.lua";
+  l.precision = true;
   l.fixed = {{"incident", "wave"}, {"length", "7"}, {"until_t", "3"}};
   l.quantity = "crest height error at G1-G2 [% of H]";
   l.reference = "the placed wave's own height H (the error is the worst gauge's, signed)";

@@ -70,8 +70,8 @@ struct Interrupted : std::runtime_error {
 struct Ladder {
   std::string name;   // validate.json's "convergence_<name>", the figure's file
   std::string scene;  // in the scene folder
-  // the runs' folder under out/runs, one a scheme (<folder>_<scheme>); ladders over the same
-  // runs share it. Default: "convergence_<name>"
+  // the runs' folder under out/runs, one a scheme (<folder>_<scheme>, _f32 appended for single
+  // precision); ladders over the same runs share it. Default: "convergence_<name>"
   std::string folder;
   Settings fixed;                           // the scene's settings besides dx, ppc and the scheme
   std::string quantity;                     // what `value` measures, e.g. "R/d"
@@ -86,6 +86,8 @@ struct Ladder {
   std::vector<double> dxs;
   std::vector<int> ppcs;
   std::vector<std::string> schemes;
+  // the scene takes `precision`: a rung for each of the options' precisions (else f64 alone)
+  bool precision = false;
   std::string note;  // said after the table: why a scheme or a rung is left out
 };
 

@@ -503,6 +503,7 @@ Ladder wall_ladder(const std::string& name, const std::string& quantity,
   l.name = name;
   l.scene = "runup_wall.lua";
   l.folder = "convergence_runup";  // made once, read by both ladders
+  l.precision = true;
   l.fixed = {{"eps", "0.3"}, {"incident", "wave"}, {"theory", "exact"}};
   l.quantity = quantity;
   l.reference = reference;
