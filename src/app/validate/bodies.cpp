@@ -66,6 +66,17 @@ std::string who(const std::string& scheme) {
   return scheme == "paper" ? "bodies" : "bodies (" + scheme + ")";
 }
 
+// [m] the box's mean draft below the still level over the second half of a run to `until`
+double mean_draft(const Run& r, double until) {
+  const Table b = read_csv(r.dir / "bodies.csv").where("body", "box");
+  const std::vector<double> level = still_level(r, b["t"]);
+  double draft = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < b.rows(); ++i)
+    if (b["t"][i] >= 0.5 * until - 1e-9) draft += level[i] - (b["z"][i] - 0.5 * kBoxHeight), ++n;
+  return n > 0 ? draft / n : kNaN;
+}
+
 void draft_part(Validation& v, const std::string& scheme) {
   const double dx = v.opt.quick ? 0.02 : 0.01, until = 1.5;
   std::vector<Settings> given;
@@ -94,13 +105,7 @@ void draft_part(Validation& v, const std::string& scheme) {
       all = false;
       continue;
     }
-    const Table b = read_csv(r.dir / "bodies.csv").where("body", "box");
-    const std::vector<double> level = still_level(r, b["t"]);
-    double draft = 0;
-    int n = 0;
-    for (std::size_t i = 0; i < b.rows(); ++i)
-      if (b["t"][i] >= 0.5 * until - 1e-9) draft += level[i] - (b["z"][i] - 0.5 * kBoxHeight), ++n;
-    draft /= n;
+    const double draft = mean_draft(r, until);
     const double err = 100 * (draft - T) / T;
     worst = std::max(worst, std::abs(err));
     cost += r.wall_s;
@@ -405,6 +410,20 @@ void case_bodies(Validation& v) {
   for (const std::string& scheme : v.opt.schemes) draft_part(v, scheme);
   for (const std::string& scheme : v.opt.schemes) heave_part(v, scheme);
   for (const std::string& scheme : v.opt.schemes) debris_part(v, scheme);
+  // speed against error: the draft of the density-500 box, every scheme, dx and ppc
+  Ladder l;
+  l.name = "bodies";
+  l.scene = "floating_box.lua";
+  l.fixed = {{"L", "1.0"}, {"until_t", "1.5"}, {"every", "0.02"}, {"density", "500"}};
+  l.quantity = "draft error of a box of density 500 [%]";
+  l.reference = "Archimedes' draft (the error is the value itself)";
+  l.reference_value = 0;
+  l.relative = false;
+  l.value = [](const Run& r) {
+    const double T = box_draft(500);
+    return 100 * (mean_draft(r, 1.5) - T) / T;
+  };
+  v.convergence(l);
 }
 
 }  // namespace flume::app
