@@ -163,10 +163,10 @@ TEST_CASE("projection: the run-up on a wall does not depend on where the grid cu
   // dx 0.02 m, with the cell area from 3 x 3 samples and the surface's distances averaged, the
   // four runs spread over 5.2 % of R/d (-7.4 % to -2.1 % from Su & Mirie); with the exact cut
   // cells over 1.2 %. Since the points in open water beside the air keep no affine part
-  // (Projection::transfer_to_points) the crest arrives whole and R/d rises by 1-3 % there, but
-  // at three cells per wave height the tip's few points spread it over 2.8 % (1.0 % run as
-  // `flume run`, whose steps also stop at every output time); at dx 0.01 m over 1.1 %, -1.4 to
-  // -2.5 % from Su & Mirie.
+  // (Projection::transfer_to_points) the crest arrives whole and R/d rises by about 1 % there
+  // (0.8-1.8 % run as `flume run`, whose steps also stop at every output time), but at three
+  // cells per wave height the tip's few points spread it over 2.8 % (1.0 % as `flume run`); at
+  // dx 0.01 m over 1.1 %, -1.4 to -2.5 % from Su & Mirie.
   const double d = 0.2, eps = 0.3, dx = 0.01;
   const double R_sm = d * (2 * eps + eps * eps / 2 + 0.75 * eps * eps * eps);  // Su & Mirie 1980
   double lo = 1e9, hi = -1e9;
