@@ -357,10 +357,12 @@ double Projection<T>::volume_target(int i, int k, double dt) const {
 // 0.5 % and 0.3 % with C_p = 0 there. (A second solve that made the extrapolated field divergence
 // free over the air band brought the points' divergence there from 0.065 to 0.005-0.009 1/s rms,
 // and the loss only to 3.8 %; a gradient fitted to the projected faces alone, to 2.6 %.) Where a
-// solid cuts a face of the stencil C_p is kept: at a wall it carries the run-up's shear, and
-// without it the run-up of an H/d 0.3 wave (dx 0.01 m) moved by 11 % with where the wall's face
-// sits in its cell, against 1 % with it. A point that the step carried into a solid (a thin
-// film, a fast paddle) is put back a quarter spacing outside it and keeps no velocity into it.
+// solid cuts a face of the stencil C_p is kept: at a wall it carries the run-up's shear. Kept
+// only where every face was projected or is closed, the run-up of an H/d 0.3 wave at dx 0.02 m
+// read -1.8 / -0.7 / -1.1 / +4.5 % from Su & Mirie with the wall's face 0, 1/4, 1/2, 3/4 of a
+// cell into its cell; kept beside any solid, -2.1 / -1.6 / -2.6 / -2.5 %. A point that the step
+// carried into a solid (a thin film, a fast paddle) is put back a quarter spacing outside it and
+// keeps no velocity into it.
 template <class T>
 void Projection<T>::transfer_to_points(Points& p, double dt,
                                        std::span<const dem::RigidBody> bodies) {

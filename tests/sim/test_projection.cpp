@@ -257,21 +257,22 @@ TEST_CASE("projection: a cell cut by a straight face has its solid area exactly"
     const double fw = which == 0 ? 3 / std::sqrt(10.0) : 0.0;
     double worst_facing = 0;
     int covered = 0;
-    // (the flume box's own faces face its walls, whatever body covers them)
-    for (int k = 0; k < g.nz; ++k)
-      for (int i = 1; i < g.nx; ++i) {
-        const std::size_t f = std::size_t(g.uface(i, k));
-        if (u.body[f] < 0) continue;
-        worst_facing = std::max(worst_facing, std::abs(u.facing[f] - fu));
-        ++covered;
-      }
-    for (int k = 1; k < g.nz; ++k)
-      for (int i = 0; i < g.nx; ++i) {
-        const std::size_t f = std::size_t(g.wface(i, k));
-        if (w.body[f] < 0) continue;
-        worst_facing = std::max(worst_facing, std::abs(w.facing[f] - fw));
-        ++covered;
-      }
+    // faces (i0..i1-1, k0..k1-1) of one component against the facing they must have
+    auto check_facing = [&](const flow::FaceField& F, auto index, int i0, int i1, int k0, int k1,
+                            double expected) {
+      for (int k = k0; k < k1; ++k)
+        for (int i = i0; i < i1; ++i) {
+          const std::size_t f = std::size_t(index(i, k));
+          if (F.body[f] < 0) continue;
+          worst_facing = std::max(worst_facing, std::abs(F.facing[f] - expected));
+          ++covered;
+        }
+    };
+    // (the flume box's own faces face its walls, whatever body covers them: left out)
+    check_facing(
+        u, [&](int i, int k) { return g.uface(i, k); }, 1, g.nx, 0, g.nz, fu);
+    check_facing(
+        w, [&](int i, int k) { return g.wface(i, k); }, 0, g.nx, 1, g.nz, fw);
     MESSAGE(std::string(which == 0 ? "slope" : "wall")
             << ": " << cut << " cut cells, worst solid fraction " << worst << " off, worst slice "
             << worst_slice << " off; " << covered << " covered faces, worst facing " << worst_facing
